@@ -1,0 +1,37 @@
+//! Physical description of V- and Z-shaped electrothermal microactuators.
+//!
+//! This crate is shared by the thermal solvers (closed-form Fourier series and finite
+//! volumes) and the mechanics: it parses and validates the parameter file, derives the
+//! quantities of the three-segment thermal problem (beam, shuttle, beam, with the area
+//! ratio H at the interfaces), holds the closed-form thermomechanics of eqs. (42)–(49),
+//! and defines the output types both solvers fill.
+//!
+//! All quantities are SI: metres, kelvin (rises above ambient), seconds, volts, newtons.
+//!
+//! ```
+//! use etact_actuator::{Design, Mechanics, Params};
+//!
+//! let params = Params::paper_v(); // Table 2, V shape, vacuum
+//! let design = Design::new(&params)?;
+//! assert!((design.area_ratio - 15.0).abs() < 1e-12); // H = h1/(m·h0) = 60/(2·2)
+//! let mech = Mechanics::closed_form(&design);
+//! // Free displacement for a uniform 100 K rise of the beams.
+//! let y = mech.free_displacement(&[100.0]);
+//! assert!(y > 0.0);
+//! # Ok::<(), etact_actuator::ParamError>(())
+//! ```
+
+mod design;
+mod error;
+mod mechanics;
+mod params;
+mod response;
+
+pub use design::{BeamSegment, Design, MAX_SEGMENTS, PAPER_S0, shape_factor};
+pub use error::ParamError;
+pub use mechanics::{Mechanics, ZCompliance};
+pub use params::{
+    Drive, Environment, Geometry, MAX_LENGTH, Material, Medium, PAPER_TABLE2_V_JSON,
+    PAPER_TABLE2_Z_JSON, Params, Shape, ShapeFactorModel, apply_override,
+};
+pub use response::{Phase, Profile, ThermalSample, Trajectory, uniform_times};

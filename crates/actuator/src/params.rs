@@ -1,0 +1,330 @@
+//! The parameter file: geometry, material, environment and drive, in SI units.
+//!
+//! The JSON layout is fixed (scripts are written against it); unknown keys are an
+//! error so that a misspelt key is never silently ignored.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use crate::error::ParamError;
+
+/// The actuator's planform.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Shape {
+    /// Straight inclined (chevron) beams.
+    V,
+    /// Beams made of a segment L1 at the anchor, a step L2 along the output direction
+    /// and a segment L3 at the shuttle.
+    Z,
+}
+
+/// Surrounding medium.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Medium {
+    /// No heat loss to the substrate (ε0 = 0).
+    Vacuum,
+    /// Conduction through the air gap to the substrate, ε0 = ka·S/(b·ha).
+    Air,
+}
+
+/// Which shape factor S accounts for the fringing of the heat flow through the gap.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShapeFactorModel {
+    /// The paper's `S_F = S0·b·ha/(h0·(b+ha)) + 1` with `S0 = 161/180`.
+    #[default]
+    Paper,
+    /// Lin & Chiao (1996): `S = (b/h0)(2ha/b + 1) + 1`.
+    LinChiao,
+}
+
+/// Geometry of the actuator (Fig. 1 of the paper). All lengths in metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Geometry {
+    /// Planform, `"V"` or `"Z"`.
+    pub shape: Shape,
+    /// Number of beam pairs m (m beams on each side of the shuttle).
+    pub beam_pairs: u32,
+    /// Structure thickness b [m] (out of plane, same for beams and shuttle).
+    pub thickness: f64,
+    /// Beam width h0 [m] (in plane, the bending direction).
+    pub beam_width: f64,
+    /// Shuttle width h1 [m] (in plane, across the current path).
+    pub shuttle_width: f64,
+    /// Shuttle length Ls [m] (along the current path, between the two beam sets).
+    pub shuttle_length: f64,
+    /// Half span L0 [m]: distance from an anchor to the shuttle, across the output direction.
+    pub half_span: f64,
+    /// Offset L2 [m] along the output direction: V, rise of the inclined beam
+    /// (tan θ = L2/L0); Z, length of the step segment.
+    pub offset: f64,
+    /// Z only: length L3 [m] of the segment at the shuttle (L1 = L0 − L3 at the anchor).
+    /// Ignored for V beams.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub z_shuttle_segment: Option<f64>,
+    /// Air gap ha [m] between the structure and the substrate.
+    pub air_gap: f64,
+}
+
+/// Material properties of the structure, taken constant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    /// Density ρ [kg/m³].
+    pub density: f64,
+    /// Specific heat Cp [J/(kg·K)].
+    pub specific_heat: f64,
+    /// Thermal conductivity k [W/(m·K)].
+    pub thermal_conductivity: f64,
+    /// Electrical resistivity ρ̂ [Ω·m].
+    pub resistivity: f64,
+    /// Young's modulus E [Pa].
+    pub youngs_modulus: f64,
+    /// Coefficient of thermal expansion α [1/K].
+    pub expansion_coefficient: f64,
+}
+
+/// Operating environment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    /// `"vacuum"` or `"air"`.
+    pub medium: Medium,
+    /// Thermal conductivity of air ka [W/(m·K)] (used in air only).
+    pub air_conductivity: f64,
+    /// Ambient (substrate and anchor) temperature T0 [K].
+    pub ambient_temperature: f64,
+    /// Shape factor model, `"paper"` (default) or `"lin-chiao"`.
+    #[serde(default)]
+    pub shape_factor: ShapeFactorModel,
+}
+
+/// Electrical drive: a voltage step held for `heating_time`, then switched off for
+/// `cooling_time`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Drive {
+    /// Voltage U [V] between the two anchors.
+    pub voltage: f64,
+    /// Heating time t_h [s] (voltage on).
+    pub heating_time: f64,
+    /// Cooling time t_c [s] (voltage off), following the heating.
+    pub cooling_time: f64,
+    /// External load P [N] on the shuttle, opposing its motion (eqs. 42–45). Default 0.
+    #[serde(default)]
+    pub load_force: f64,
+}
+
+/// A complete parameter set.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    /// Geometry.
+    pub geometry: Geometry,
+    /// Material properties.
+    pub material: Material,
+    /// Environment.
+    pub environment: Environment,
+    /// Drive.
+    pub drive: Drive,
+}
+
+/// The paper's Table 2–4 case, V shape, in vacuum (the default design of the command).
+pub const PAPER_TABLE2_V_JSON: &str = include_str!("../../../data/paper-table2-v.json");
+/// The paper's Table 2–4 case, Z shape, in vacuum.
+pub const PAPER_TABLE2_Z_JSON: &str = include_str!("../../../data/paper-table2-z.json");
+
+/// Largest length accepted for any dimension [m].
+pub const MAX_LENGTH: f64 = 1.0;
+
+impl Params {
+    /// The paper's Table 2 V-shaped case in vacuum.
+    pub fn paper_v() -> Self {
+        Self::from_json_str(PAPER_TABLE2_V_JSON).expect("embedded parameter file is valid")
+    }
+
+    /// The paper's Table 2 Z-shaped case in vacuum.
+    pub fn paper_z() -> Self {
+        Self::from_json_str(PAPER_TABLE2_Z_JSON).expect("embedded parameter file is valid")
+    }
+
+    /// Parses and validates a parameter file's text.
+    pub fn from_json_str(text: &str) -> Result<Self, ParamError> {
+        Self::from_json_str_with(text, &[])
+    }
+
+    /// Parses a parameter file's text, applies `KEY=VALUE` overrides (dotted keys, e.g.
+    /// `geometry.beam_width=4e-6`), and validates the result.
+    pub fn from_json_str_with(text: &str, overrides: &[&str]) -> Result<Self, ParamError> {
+        let mut value: Value = serde_json::from_str(text).map_err(|e| ParamError::Syntax {
+            line: e.line(),
+            column: e.column(),
+            message: strip_position(&e.to_string()),
+        })?;
+        for o in overrides {
+            apply_override(&mut value, o)?;
+        }
+        Self::from_value(value)
+    }
+
+    /// Builds and validates a parameter set from a JSON value.
+    pub fn from_value(value: Value) -> Result<Self, ParamError> {
+        let params: Params =
+            serde_path_to_error::deserialize(value).map_err(|e| ParamError::Schema {
+                path: e.path().to_string(),
+                message: e.inner().to_string(),
+            })?;
+        params.validate()?;
+        Ok(params)
+    }
+
+    /// Checks every field against its physically meaningful range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let g = &self.geometry;
+        if g.beam_pairs == 0 {
+            return Err(ParamError::out_of_range(
+                "geometry.beam_pairs",
+                0.0,
+                "an integer ≥ 1",
+            ));
+        }
+        let lengths = [
+            ("geometry.thickness", g.thickness),
+            ("geometry.beam_width", g.beam_width),
+            ("geometry.shuttle_width", g.shuttle_width),
+            ("geometry.shuttle_length", g.shuttle_length),
+            ("geometry.half_span", g.half_span),
+            ("geometry.air_gap", g.air_gap),
+        ];
+        for (field, v) in lengths {
+            positive_at_most(field, v, MAX_LENGTH, "(0, 1] m")?;
+        }
+        if !(g.offset.is_finite() && g.offset > 0.0 && g.offset < g.half_span) {
+            return Err(ParamError::out_of_range_dyn(
+                "geometry.offset",
+                g.offset,
+                format!("(0, half_span = {}) m", g.half_span),
+            ));
+        }
+        if g.shape == Shape::Z {
+            match g.z_shuttle_segment {
+                None => {
+                    return Err(ParamError::Missing {
+                        field: "geometry.z_shuttle_segment",
+                        why: "required for a Z-shaped beam",
+                    });
+                }
+                Some(l3) if !(l3.is_finite() && l3 > 0.0 && l3 < g.half_span) => {
+                    return Err(ParamError::out_of_range_dyn(
+                        "geometry.z_shuttle_segment",
+                        l3,
+                        format!("(0, half_span = {}) m", g.half_span),
+                    ));
+                }
+                Some(_) => {}
+            }
+        }
+        let m = &self.material;
+        positive_finite("material.density", m.density, "(0, ∞) kg/m³")?;
+        positive_finite("material.specific_heat", m.specific_heat, "(0, ∞) J/(kg·K)")?;
+        positive_finite(
+            "material.thermal_conductivity",
+            m.thermal_conductivity,
+            "(0, ∞) W/(m·K)",
+        )?;
+        positive_finite("material.resistivity", m.resistivity, "(0, ∞) Ω·m")?;
+        positive_finite("material.youngs_modulus", m.youngs_modulus, "(0, ∞) Pa")?;
+        positive_finite(
+            "material.expansion_coefficient",
+            m.expansion_coefficient,
+            "(0, ∞) 1/K",
+        )?;
+        let e = &self.environment;
+        positive_finite(
+            "environment.air_conductivity",
+            e.air_conductivity,
+            "(0, ∞) W/(m·K)",
+        )?;
+        positive_finite(
+            "environment.ambient_temperature",
+            e.ambient_temperature,
+            "(0, ∞) K",
+        )?;
+        let d = &self.drive;
+        positive_finite("drive.voltage", d.voltage, "(0, ∞) V")?;
+        positive_finite("drive.heating_time", d.heating_time, "(0, ∞) s")?;
+        positive_finite("drive.cooling_time", d.cooling_time, "(0, ∞) s")?;
+        if !d.load_force.is_finite() {
+            return Err(ParamError::out_of_range(
+                "drive.load_force",
+                d.load_force,
+                "a finite force in N",
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn positive_finite(field: &'static str, v: f64, range: &'static str) -> Result<(), ParamError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::out_of_range(field, v, range))
+    }
+}
+
+fn positive_at_most(
+    field: &'static str,
+    v: f64,
+    max: f64,
+    range: &'static str,
+) -> Result<(), ParamError> {
+    if v.is_finite() && v > 0.0 && v <= max {
+        Ok(())
+    } else {
+        Err(ParamError::out_of_range(field, v, range))
+    }
+}
+
+/// serde_json appends " at line L column C" to its messages; the error type carries those.
+fn strip_position(msg: &str) -> String {
+    match msg.rfind(" at line ") {
+        Some(i) => msg[..i].to_string(),
+        None => msg.to_string(),
+    }
+}
+
+/// Applies one `KEY=VALUE` override to a parameter tree. The key must name an existing
+/// leaf or a known optional field; the value is parsed as JSON, or taken as a string.
+pub fn apply_override(root: &mut Value, assignment: &str) -> Result<(), ParamError> {
+    let bad = |why: &str| ParamError::Override {
+        assignment: assignment.to_string(),
+        why: why.to_string(),
+    };
+    let (key, raw) = assignment
+        .split_once('=')
+        .ok_or_else(|| bad("expected KEY=VALUE, e.g. geometry.beam_width=4e-6"))?;
+    let key = key.trim();
+    let raw = raw.trim();
+    if key.is_empty() {
+        return Err(bad("empty key"));
+    }
+    let value: Value = serde_json::from_str(raw).unwrap_or_else(|_| Value::String(raw.into()));
+    let parts: Vec<&str> = key.split('.').collect();
+    let (last, parents) = parts.split_last().expect("split yields at least one part");
+    let mut node = root;
+    for p in parents {
+        node = node
+            .get_mut(*p)
+            .filter(|n| n.is_object())
+            .ok_or_else(|| bad(&format!("no section `{p}` in the parameters")))?;
+    }
+    let obj = node
+        .as_object_mut()
+        .ok_or_else(|| bad("key does not name a field"))?;
+    // Unknown keys are rejected later by the schema (deny_unknown_fields), with the path.
+    obj.insert((*last).to_string(), value);
+    Ok(())
+}

@@ -1,0 +1,488 @@
+//! A small safe wrapper around SUNDIALS CVODE (BDF, Newton, band matrix and band linear
+//! solver, analytic tridiagonal Jacobian) for `θ' = J·θ + on·b`.
+//!
+//! Every SUNDIALS object is owned by [`Integrator`] and freed in its `Drop`; callbacks
+//! never unwind into C (a panic is caught, recorded and reported as a failure flag);
+//! every return flag is checked and turned into [`FvError::Sundials`] naming the call and
+//! the time reached.
+
+use std::cell::{Cell, RefCell};
+use std::ffi::{c_int, c_long, c_void};
+use std::panic::{self, AssertUnwindSafe};
+use std::ptr;
+
+use serde::Serialize;
+use sundials_sys as sun;
+
+use crate::error::FvError;
+use crate::grid::RateCoefficients;
+
+/// Work counters of CVODE, summed over the heating and cooling integrations.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct SolverStats {
+    /// Internal steps taken.
+    pub steps: u64,
+    /// Evaluations of the right-hand side.
+    pub rhs_evals: u64,
+    /// Evaluations of the (analytic) Jacobian.
+    pub jac_evals: u64,
+    /// Local error test failures.
+    pub error_test_failures: u64,
+    /// Newton iterations.
+    pub nonlinear_iterations: u64,
+    /// Newton convergence failures.
+    pub nonlinear_convergence_failures: u64,
+    /// Setups (factorisations) of the linear solver.
+    pub linear_setups: u64,
+    /// Integrations started (one per drive phase reached).
+    pub integrations: u64,
+}
+
+impl SolverStats {
+    fn add(&mut self, o: &SolverStats) {
+        self.steps += o.steps;
+        self.rhs_evals += o.rhs_evals;
+        self.jac_evals += o.jac_evals;
+        self.error_test_failures += o.error_test_failures;
+        self.nonlinear_iterations += o.nonlinear_iterations;
+        self.nonlinear_convergence_failures += o.nonlinear_convergence_failures;
+        self.linear_setups += o.linear_setups;
+        self.integrations += o.integrations;
+    }
+}
+
+/// What the callbacks see.
+struct UserData {
+    coef: RateCoefficients,
+    /// 1 while the voltage is on, 0 after.
+    on: Cell<f64>,
+    /// Name of the callback that panicked, if one did.
+    panicked: Cell<Option<&'static str>>,
+    /// CVODE's last error message.
+    message: RefCell<Option<String>>,
+}
+
+/// Integration settings passed from the options.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Settings {
+    pub rtol: f64,
+    pub atol: f64,
+    pub max_steps: usize,
+    pub max_order: usize,
+    pub initial_step: Option<f64>,
+}
+
+/// One CVODE integrator and everything it uses.
+pub(crate) struct Integrator {
+    ctx: sun::SUNContext,
+    y: sun::N_Vector,
+    mat: sun::SUNMatrix,
+    ls: sun::SUNLinearSolver,
+    mem: *mut c_void,
+    data: *mut UserData,
+    n: usize,
+    settings: Settings,
+    /// Counters of the integrations finished before the last re-initialisation.
+    done: SolverStats,
+}
+
+fn flag_name(flag: c_int) -> &'static str {
+    match flag {
+        0 => "CV_SUCCESS",
+        1 => "CV_TSTOP_RETURN",
+        2 => "CV_ROOT_RETURN",
+        99 => "CV_WARNING",
+        -1 => "CV_TOO_MUCH_WORK",
+        -2 => "CV_TOO_MUCH_ACC",
+        -3 => "CV_ERR_FAILURE",
+        -4 => "CV_CONV_FAILURE",
+        -5 => "CV_LINIT_FAIL",
+        -6 => "CV_LSETUP_FAIL",
+        -7 => "CV_LSOLVE_FAIL",
+        -8 => "CV_RHSFUNC_FAIL",
+        -9 => "CV_FIRST_RHSFUNC_ERR",
+        -10 => "CV_REPTD_RHSFUNC_ERR",
+        -11 => "CV_UNREC_RHSFUNC_ERR",
+        -12 => "CV_RTFUNC_FAIL",
+        -13 => "CV_NLS_INIT_FAIL",
+        -14 => "CV_NLS_SETUP_FAIL",
+        -15 => "CV_CONSTR_FAIL",
+        -16 => "CV_NLS_FAIL",
+        -20 => "CV_MEM_FAIL",
+        -21 => "CV_MEM_NULL",
+        -22 => "CV_ILL_INPUT",
+        -23 => "CV_NO_MALLOC",
+        -24 => "CV_BAD_K",
+        -25 => "CV_BAD_T",
+        -26 => "CV_BAD_DKY",
+        -27 => "CV_TOO_CLOSE",
+        -28 => "CV_VECTOROP_ERR",
+        -32 => "CV_CONTEXT_ERR",
+        _ => "unrecognised flag",
+    }
+}
+
+/// θ' = J·θ + on·b.
+unsafe extern "C" fn rhs(_t: f64, y: sun::N_Vector, ydot: sun::N_Vector, ud: *mut c_void) -> c_int {
+    // SAFETY: `ud` is the `UserData` installed by `Integrator::new`, alive while CVODE runs.
+    let data = unsafe { &*(ud as *const UserData) };
+    let r = panic::catch_unwind(AssertUnwindSafe(|| {
+        let c = &data.coef;
+        let n = c.diag.len();
+        // SAFETY: both vectors are serial vectors of length n owned by CVODE.
+        let (y, f) = unsafe {
+            (
+                std::slice::from_raw_parts(sun::N_VGetArrayPointer(y), n),
+                std::slice::from_raw_parts_mut(sun::N_VGetArrayPointer(ydot), n),
+            )
+        };
+        let on = data.on.get();
+        if n == 1 {
+            f[0] = c.diag[0] * y[0] + on * c.src[0];
+            return;
+        }
+        f[0] = c.diag[0] * y[0] + c.sup[0] * y[1] + on * c.src[0];
+        for i in 1..n - 1 {
+            f[i] = c.sub[i] * y[i - 1] + c.diag[i] * y[i] + c.sup[i] * y[i + 1] + on * c.src[i];
+        }
+        f[n - 1] = c.sub[n - 1] * y[n - 2] + c.diag[n - 1] * y[n - 1] + on * c.src[n - 1];
+    }));
+    match r {
+        Ok(()) => 0,
+        Err(_) => {
+            data.panicked.set(Some("right-hand side"));
+            -1
+        }
+    }
+}
+
+/// The constant tridiagonal Jacobian J = −C⁻¹K into the band matrix.
+unsafe extern "C" fn jac(
+    _t: f64,
+    _y: sun::N_Vector,
+    _fy: sun::N_Vector,
+    jm: sun::SUNMatrix,
+    ud: *mut c_void,
+    _t1: sun::N_Vector,
+    _t2: sun::N_Vector,
+    _t3: sun::N_Vector,
+) -> c_int {
+    // SAFETY: as in `rhs`.
+    let data = unsafe { &*(ud as *const UserData) };
+    let r = panic::catch_unwind(AssertUnwindSafe(|| {
+        let c = &data.coef;
+        let n = c.diag.len();
+        for j in 0..n {
+            // SAFETY: the matrix is N×N banded with mu = ml = 1 and storage for the LU
+            // fill-in above, so rows j−1..=j+1 of column j exist for every j in range.
+            unsafe {
+                let col = sun::SUNBandMatrix_Column(jm, j as sun::sunindextype);
+                *col = c.diag[j];
+                if j > 0 {
+                    *col.offset(-1) = c.sup[j - 1];
+                }
+                if j + 1 < n {
+                    *col.offset(1) = c.sub[j + 1];
+                }
+            }
+        }
+    }));
+    match r {
+        Ok(()) => 0,
+        Err(_) => {
+            data.panicked.set(Some("Jacobian"));
+            -1
+        }
+    }
+}
+
+/// Keeps CVODE's error message for the error value instead of printing it.
+#[cfg(sundials_version_major = "6")]
+unsafe extern "C" fn err_handler(
+    code: c_int,
+    _module: *const std::ffi::c_char,
+    function: *const std::ffi::c_char,
+    msg: *mut std::ffi::c_char,
+    ud: *mut c_void,
+) {
+    let _ = panic::catch_unwind(AssertUnwindSafe(|| {
+        if code >= 0 || ud.is_null() || msg.is_null() {
+            return;
+        }
+        // SAFETY: `ud` is our `UserData`; `msg` and `function` are C strings from CVODE.
+        let data = unsafe { &*(ud as *const UserData) };
+        let text = unsafe { std::ffi::CStr::from_ptr(msg) }.to_string_lossy();
+        let func = if function.is_null() {
+            String::new()
+        } else {
+            unsafe { std::ffi::CStr::from_ptr(function) }
+                .to_string_lossy()
+                .into_owned()
+        };
+        *data.message.borrow_mut() = Some(format!("{func}: {text}"));
+    }));
+}
+
+impl Integrator {
+    /// Sets up CVODE at t = 0 with θ = 0 and the voltage on.
+    pub fn new(coef: RateCoefficients, settings: Settings) -> Result<Self, FvError> {
+        let n = coef.diag.len();
+        let data = Box::into_raw(Box::new(UserData {
+            coef,
+            on: Cell::new(1.0),
+            panicked: Cell::new(None),
+            message: RefCell::new(None),
+        }));
+        let mut me = Self {
+            ctx: ptr::null_mut(),
+            y: ptr::null_mut(),
+            mat: ptr::null_mut(),
+            ls: ptr::null_mut(),
+            mem: ptr::null_mut(),
+            data,
+            n,
+            settings,
+            done: SolverStats::default(),
+        };
+        // SAFETY: each object is created before use and owned by `me`, whose Drop frees
+        // whatever was created if a later call fails.
+        unsafe {
+            let mut ctx: sun::SUNContext = ptr::null_mut();
+            me.check(
+                "SUNContext_Create",
+                sun::SUNContext_Create(sun::comm_no_mpi(), &mut ctx),
+                0.0,
+            )?;
+            me.ctx = ctx;
+            me.y = sun::N_VNew_Serial(n as sun::sunindextype, me.ctx);
+            if me.y.is_null() {
+                return Err(FvError::Allocation {
+                    call: "N_VNew_Serial",
+                });
+            }
+            sun::N_VConst(0.0, me.y);
+            me.mem = sun::CVodeCreate(sun::CV_BDF, me.ctx);
+            if me.mem.is_null() {
+                return Err(FvError::Allocation {
+                    call: "CVodeCreate",
+                });
+            }
+            #[cfg(sundials_version_major = "6")]
+            me.check(
+                "CVodeSetErrHandlerFn",
+                sun::CVodeSetErrHandlerFn(me.mem, Some(err_handler), me.data as *mut c_void),
+                0.0,
+            )?;
+            me.check(
+                "CVodeInit",
+                sun::CVodeInit(me.mem, Some(rhs), 0.0, me.y),
+                0.0,
+            )?;
+            me.check(
+                "CVodeSStolerances",
+                sun::CVodeSStolerances(me.mem, settings.rtol, settings.atol),
+                0.0,
+            )?;
+            me.check(
+                "CVodeSetUserData",
+                sun::CVodeSetUserData(me.mem, me.data as *mut c_void),
+                0.0,
+            )?;
+            let nn = n as sun::sunindextype;
+            me.mat = sun::SUNBandMatrix(nn, 1, 1, me.ctx);
+            if me.mat.is_null() {
+                return Err(FvError::Allocation {
+                    call: "SUNBandMatrix",
+                });
+            }
+            me.ls = sun::SUNLinSol_Band(me.y, me.mat, me.ctx);
+            if me.ls.is_null() {
+                return Err(FvError::Allocation {
+                    call: "SUNLinSol_Band",
+                });
+            }
+            me.check(
+                "CVodeSetLinearSolver",
+                sun::CVodeSetLinearSolver(me.mem, me.ls, me.mat),
+                0.0,
+            )?;
+            me.check("CVodeSetJacFn", sun::CVodeSetJacFn(me.mem, Some(jac)), 0.0)?;
+            me.check(
+                "CVodeSetMaxNumSteps",
+                sun::CVodeSetMaxNumSteps(me.mem, settings.max_steps as c_long),
+                0.0,
+            )?;
+            me.check(
+                "CVodeSetMaxOrd",
+                sun::CVodeSetMaxOrd(me.mem, settings.max_order as c_int),
+                0.0,
+            )?;
+            me.set_initial_step(0.0)?;
+        }
+        Ok(me)
+    }
+
+    fn set_initial_step(&mut self, t: f64) -> Result<(), FvError> {
+        if let Some(h) = self.settings.initial_step {
+            // SAFETY: `mem` is a live CVODE memory.
+            let flag = unsafe { sun::CVodeSetInitStep(self.mem, h) };
+            self.check("CVodeSetInitStep", flag, t)?;
+        }
+        Ok(())
+    }
+
+    /// Turns a flag into an error naming the call and the time.
+    fn check(&self, call: &'static str, flag: c_int, time: f64) -> Result<c_int, FvError> {
+        if flag >= 0 {
+            return Ok(flag);
+        }
+        // SAFETY: `data` is alive for the lifetime of `self`.
+        let data = unsafe { &*self.data };
+        let mut detail = data.message.borrow_mut().take();
+        if let Some(cb) = data.panicked.take() {
+            let p = format!("the {cb} callback panicked");
+            detail = Some(match detail {
+                Some(d) => format!("{p}; {d}"),
+                None => p,
+            });
+        }
+        Err(FvError::Sundials {
+            call,
+            flag,
+            name: flag_name(flag),
+            time,
+            detail,
+        })
+    }
+
+    /// Time CVODE has reached [s].
+    fn current_time(&self) -> f64 {
+        let mut t = f64::NAN;
+        // SAFETY: `mem` is a live CVODE memory; on failure t stays NaN.
+        unsafe {
+            sun::CVodeGetCurrentTime(self.mem, &mut t);
+        }
+        t
+    }
+
+    /// Stops the integration exactly at `t_stop` [s].
+    pub fn set_stop_time(&mut self, t_stop: f64) -> Result<(), FvError> {
+        // SAFETY: `mem` is a live CVODE memory.
+        let flag = unsafe { sun::CVodeSetStopTime(self.mem, t_stop) };
+        let t = self.current_time();
+        self.check("CVodeSetStopTime", flag, t).map(|_| ())
+    }
+
+    /// Advances to `tout` [s] (interpolating if CVODE stepped past it) and returns the
+    /// time reached.
+    pub fn advance(&mut self, tout: f64) -> Result<f64, FvError> {
+        let mut tret = 0.0;
+        // SAFETY: `mem` and `y` are live; `y` has length n.
+        let flag = unsafe { sun::CVode(self.mem, tout, self.y, &mut tret, sun::CV_NORMAL) };
+        let t = if flag < 0 { self.current_time() } else { tret };
+        self.check("CVode", flag, t)?;
+        Ok(tret)
+    }
+
+    /// The current solution θ [K].
+    pub fn state(&self) -> &[f64] {
+        // SAFETY: `y` is a serial vector of length n owned by `self`.
+        unsafe { std::slice::from_raw_parts(sun::N_VGetArrayPointer(self.y), self.n) }
+    }
+
+    /// Restarts at `t0` [s] from the current state with the voltage factor `on`.
+    pub fn reinit(&mut self, t0: f64, on: f64) -> Result<(), FvError> {
+        let s = self.phase_stats(t0)?;
+        self.done.add(&s);
+        // SAFETY: `data` is alive; CVODE is not running.
+        unsafe { (*self.data).on.set(on) };
+        // SAFETY: `mem` and `y` are live.
+        let flag = unsafe { sun::CVodeReInit(self.mem, t0, self.y) };
+        self.check("CVodeReInit", flag, t0)?;
+        self.set_initial_step(t0)
+    }
+
+    /// Counters of the current integration.
+    fn phase_stats(&self, t: f64) -> Result<SolverStats, FvError> {
+        let mut v = [0 as c_long; 7];
+        // SAFETY: `mem` is a live CVODE memory with a linear solver attached.
+        let flags = unsafe {
+            [
+                (
+                    "CVodeGetNumSteps",
+                    sun::CVodeGetNumSteps(self.mem, &mut v[0]),
+                ),
+                (
+                    "CVodeGetNumRhsEvals",
+                    sun::CVodeGetNumRhsEvals(self.mem, &mut v[1]),
+                ),
+                (
+                    "CVodeGetNumJacEvals",
+                    sun::CVodeGetNumJacEvals(self.mem, &mut v[2]),
+                ),
+                (
+                    "CVodeGetNumErrTestFails",
+                    sun::CVodeGetNumErrTestFails(self.mem, &mut v[3]),
+                ),
+                (
+                    "CVodeGetNumNonlinSolvIters",
+                    sun::CVodeGetNumNonlinSolvIters(self.mem, &mut v[4]),
+                ),
+                (
+                    "CVodeGetNumNonlinSolvConvFails",
+                    sun::CVodeGetNumNonlinSolvConvFails(self.mem, &mut v[5]),
+                ),
+                (
+                    "CVodeGetNumLinSolvSetups",
+                    sun::CVodeGetNumLinSolvSetups(self.mem, &mut v[6]),
+                ),
+            ]
+        };
+        for (call, flag) in flags {
+            self.check(call, flag, t)?;
+        }
+        let u = |x: c_long| x.max(0) as u64;
+        Ok(SolverStats {
+            steps: u(v[0]),
+            rhs_evals: u(v[1]),
+            jac_evals: u(v[2]),
+            error_test_failures: u(v[3]),
+            nonlinear_iterations: u(v[4]),
+            nonlinear_convergence_failures: u(v[5]),
+            linear_setups: u(v[6]),
+            integrations: 1,
+        })
+    }
+
+    /// Counters summed over every integration so far.
+    pub fn stats(&self) -> Result<SolverStats, FvError> {
+        let mut s = self.done;
+        s.add(&self.phase_stats(self.current_time())?);
+        Ok(s)
+    }
+}
+
+impl Drop for Integrator {
+    fn drop(&mut self) {
+        // SAFETY: each pointer is either null or an object created in `new` and not yet
+        // freed; CVODE memory goes first, the context last.
+        unsafe {
+            if !self.mem.is_null() {
+                sun::CVodeFree(&mut self.mem);
+            }
+            if !self.ls.is_null() {
+                sun::SUNLinSolFree(self.ls);
+            }
+            if !self.mat.is_null() {
+                sun::SUNMatDestroy(self.mat);
+            }
+            if !self.y.is_null() {
+                sun::N_VDestroy(self.y);
+            }
+            if !self.ctx.is_null() {
+                sun::SUNContext_Free(&mut self.ctx);
+            }
+            drop(Box::from_raw(self.data));
+        }
+    }
+}

@@ -1,0 +1,60 @@
+//! Errors of the finite-volume solver.
+
+/// Why a finite-volume solve could not be set up or completed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum FvError {
+    /// A solver option outside its valid range.
+    #[error("fv option {field} = {value:e} is out of range: valid range is {range}")]
+    InvalidOption {
+        /// Name of the option (as in [`crate::FvOptions`]).
+        field: &'static str,
+        /// The value given.
+        value: f64,
+        /// The valid range, with units.
+        range: &'static str,
+    },
+    /// An output time that cannot be used.
+    #[error("output time #{index} = {value:e} s is invalid: {why}")]
+    InvalidTime {
+        /// Index of the time in the list given.
+        index: usize,
+        /// The time given [s].
+        value: f64,
+        /// What is wrong with it.
+        why: &'static str,
+    },
+    /// A SUNDIALS call returned a failure flag.
+    #[error("SUNDIALS call {call} failed with flag {flag} ({name}) at t = {time:e} s{}", detail_suffix(.detail))]
+    Sundials {
+        /// The function that failed, e.g. `"CVode"`.
+        call: &'static str,
+        /// Its return flag.
+        flag: i32,
+        /// The symbolic name of the flag, e.g. `"CV_TOO_MUCH_WORK"`.
+        name: &'static str,
+        /// Time reached by the integrator when it failed [s].
+        time: f64,
+        /// CVODE's own message, when it gave one.
+        detail: Option<String>,
+    },
+    /// A SUNDIALS constructor returned a null object.
+    #[error("SUNDIALS call {call} returned no object (out of memory?)")]
+    Allocation {
+        /// The constructor that failed, e.g. `"SUNBandMatrix"`.
+        call: &'static str,
+    },
+    /// The eigensolver of the exact-in-time path did not converge.
+    #[error("symmetric tridiagonal eigensolver failed on {unknowns} unknowns")]
+    Eigen {
+        /// Size of the problem.
+        unknowns: usize,
+    },
+}
+
+fn detail_suffix(detail: &Option<String>) -> String {
+    match detail {
+        Some(d) => format!(": {d}"),
+        None => String::new(),
+    }
+}

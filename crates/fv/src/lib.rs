@@ -1,0 +1,73 @@
+//! Finite-volume transient thermal solver of V- and Z-shaped electrothermal
+//! microactuators, independent of the closed-form series.
+//!
+//! The actuator is the 1-D three-segment conductor of [`etact_actuator::Design`]: left
+//! beam (m beams in parallel, area m·Ab), shuttle (As), right beam, with the rise
+//! θ = u − T0 zero at both anchors. Per unit length
+//!
+//! ρCp·A·∂θ/∂t = ∂/∂x(k·A·∂θ/∂x) − ε0·A·θ + q·A,
+//!
+//! with q = q_b on the beams and q_s on the shuttle (eqs. 4–5) while the voltage is on.
+//! Cell-centred finite volumes with whole numbers of cells in each beam and in the
+//! shuttle (both interfaces are cell faces), harmonic face conductances from the
+//! half-cells and Dirichlet anchors through half cells give `C·θ' = −K·θ + s` with C
+//! diagonal and K symmetric tridiagonal. It is integrated in two independent ways:
+//!
+//! - [`FvSolver::solve_cvode`]: SUNDIALS CVODE (BDF, Newton, band linear solver, the
+//!   analytic tridiagonal Jacobian), stopping exactly at the heating→cooling switch;
+//! - [`FvSolver::solve_exact`]: the exact solution of the same semi-discrete system by
+//!   its symmetric generalised eigenproblem K·φ = λ·C·φ (no time-integration error), the
+//!   fast route for constant properties and the reference that separates time error from
+//!   space error.
+//!
+//! By default the mirror symmetry about the shuttle centre is used (half the unknowns,
+//! an adiabatic face at the centre); outputs are always those of the whole actuator.
+//! The outputs are the shared [`ThermalSample`](etact_actuator::ThermalSample) (beam
+//! mean, shuttle centre, maximum, and the mean rise of each straight beam segment, which
+//! the shared [`Mechanics`](etact_actuator::Mechanics) turns into displacement and
+//! force) and [`Profile`](etact_actuator::Profile).
+//!
+//! ```
+//! use etact_actuator::{Design, Mechanics, Params, Trajectory, uniform_times};
+//! use etact_fv::{FvOptions, FvSolver};
+//!
+//! let design = Design::new(&Params::paper_v())?; // Table 2, V, vacuum
+//! let options = FvOptions { cells_per_beam: 60, ..FvOptions::default() };
+//! let solver = FvSolver::new(&design, &options)?;
+//! let times = uniform_times(16e-3, 33); // heating 0–8 ms, cooling 8–16 ms
+//! let (samples, stats) = solver.solve_cvode(&times)?;
+//! let exact = solver.solve_exact(&times)?;
+//! assert!(stats.steps > 0);
+//! for (a, b) in samples.iter().zip(&exact) {
+//!     assert!((a.shuttle_mid_rise - b.shuttle_mid_rise).abs() < 1e-2);
+//! }
+//! // Near steady state at 8 ms: the shuttle centre is at U²/(8kρ̂) ≈ 392.8 K.
+//! assert!((exact[16].shuttle_mid_rise - 392.8).abs() < 1.0);
+//! let trajectory = Trajectory::from_samples(&exact, &Mechanics::closed_form(&design));
+//! assert!(trajectory.displacement_m[16] > 0.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Bad settings are typed errors, never panics:
+//!
+//! ```
+//! # use etact_actuator::{Design, Params};
+//! use etact_fv::{FvError, FvOptions, FvSolver};
+//! let design = Design::new(&Params::paper_z())?;
+//! let bad = FvOptions { rtol: -1.0, ..FvOptions::default() };
+//! let err = FvSolver::new(&design, &bad).unwrap_err();
+//! assert!(matches!(err, FvError::InvalidOption { field: "rtol", .. }));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod cvode;
+mod error;
+mod exact;
+mod grid;
+mod options;
+mod solver;
+
+pub use cvode::SolverStats;
+pub use error::FvError;
+pub use options::{DEFAULT_CELLS_PER_BEAM, FvOptions, MAX_CELLS_PER_BEAM, default_cells_per_beam};
+pub use solver::{EnergyBudget, FvSolver, SteadyState};

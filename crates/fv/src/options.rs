@@ -1,0 +1,109 @@
+//! Settings of the finite-volume discretisation and of the CVODE integration.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::FvError;
+
+/// Default number of cells per beam: the beam-mean rise of the paper's Table 2 cases
+/// (V and Z, vacuum and air) is then within 0.01 K of the converged value.
+pub const DEFAULT_CELLS_PER_BEAM: usize = 180;
+
+/// The default number of cells per beam, [`DEFAULT_CELLS_PER_BEAM`].
+pub fn default_cells_per_beam() -> usize {
+    DEFAULT_CELLS_PER_BEAM
+}
+
+/// Largest number of cells per beam accepted.
+pub const MAX_CELLS_PER_BEAM: usize = 1_000_000;
+
+/// Grid and integrator settings. `FvOptions::default()` is the documented default of
+/// every field; [`FvOptions::validate`] checks the ranges.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FvOptions {
+    /// Number of cells in each beam, n_b ≥ 2. The shuttle gets the even number of cells
+    /// nearest to Ls/(Lb/n_b), at least 2, so that its centre is a cell face.
+    pub cells_per_beam: usize,
+    /// Geometric grading of the beam cells: ratio of the width of the cell at the
+    /// shuttle to that of the cell at the anchor, in [1, 100] (1 = uniform). Cells are
+    /// finest at the anchors.
+    pub grading: f64,
+    /// Relative tolerance of CVODE, in [1e-14, 1e-1].
+    pub rtol: f64,
+    /// Absolute tolerance of CVODE [K], in (0, 1e3].
+    pub atol: f64,
+    /// Largest number of CVODE steps between two output times, ≥ 1.
+    pub max_steps: usize,
+    /// Largest BDF order, in 1..=5.
+    pub max_order: usize,
+    /// First step of CVODE [s] after each switch of the drive; `None` lets CVODE
+    /// estimate it. When given, in (0, 1] s.
+    pub initial_step: Option<f64>,
+    /// Solve on half the actuator, with a symmetry (zero-flux) face at the shuttle centre.
+    /// The drive and the geometry are mirror-symmetric, so this gives the same field as
+    /// the full grid with half the unknowns; outputs are always for the whole actuator.
+    pub symmetry: bool,
+}
+
+impl Default for FvOptions {
+    fn default() -> Self {
+        Self {
+            cells_per_beam: DEFAULT_CELLS_PER_BEAM,
+            grading: 1.0,
+            rtol: 1e-6,
+            atol: 1e-6,
+            max_steps: 100_000,
+            max_order: 5,
+            initial_step: None,
+            symmetry: true,
+        }
+    }
+}
+
+impl FvOptions {
+    /// Checks every field against its valid range; the error names the field, its value
+    /// and the range.
+    pub fn validate(&self) -> Result<(), FvError> {
+        let bad = |field, value: f64, range| FvError::InvalidOption {
+            field,
+            value,
+            range,
+        };
+        if !(2..=MAX_CELLS_PER_BEAM).contains(&self.cells_per_beam) {
+            return Err(bad(
+                "cells_per_beam",
+                self.cells_per_beam as f64,
+                "an integer in [2, 1000000]",
+            ));
+        }
+        if !(self.grading.is_finite() && (1.0..=100.0).contains(&self.grading)) {
+            return Err(bad("grading", self.grading, "[1, 100]"));
+        }
+        if !(self.rtol.is_finite() && (1e-14..=1e-1).contains(&self.rtol)) {
+            return Err(bad("rtol", self.rtol, "[1e-14, 1e-1]"));
+        }
+        if !(self.atol.is_finite() && self.atol > 0.0 && self.atol <= 1e3) {
+            return Err(bad("atol", self.atol, "(0, 1e3] K"));
+        }
+        if self.max_steps == 0 || self.max_steps > i32::MAX as usize {
+            return Err(bad(
+                "max_steps",
+                self.max_steps as f64,
+                "an integer in [1, 2147483647]",
+            ));
+        }
+        if !(1..=5).contains(&self.max_order) {
+            return Err(bad(
+                "max_order",
+                self.max_order as f64,
+                "an integer in [1, 5]",
+            ));
+        }
+        if let Some(h) = self.initial_step {
+            if !(h.is_finite() && h > 0.0 && h <= 1.0) {
+                return Err(bad("initial_step", h, "(0, 1] s"));
+            }
+        }
+        Ok(())
+    }
+}

@@ -34,4 +34,6 @@ pub use params::{
     Drive, Environment, Geometry, MAX_LENGTH, Material, Medium, PAPER_TABLE2_V_JSON,
     PAPER_TABLE2_Z_JSON, Params, Shape, ShapeFactorModel, apply_override,
 };
-pub use response::{Phase, Profile, ThermalSample, Trajectory, uniform_times};
+pub use response::{
+    Phase, Profile, SteadySummary, Summary, ThermalSample, Trajectory, uniform_times,
+};

@@ -150,6 +150,17 @@ impl Params {
         Self::from_json_str(PAPER_TABLE2_Z_JSON).expect("embedded parameter file is valid")
     }
 
+    /// One of the paper's four Fig. 5 cases: Table 2–4 dimensions and materials, V or Z,
+    /// in vacuum or air.
+    pub fn paper_case(shape: Shape, medium: Medium) -> Self {
+        let mut p = match shape {
+            Shape::V => Self::paper_v(),
+            Shape::Z => Self::paper_z(),
+        };
+        p.environment.medium = medium;
+        p
+    }
+
     /// Parses and validates a parameter file's text.
     pub fn from_json_str(text: &str) -> Result<Self, ParamError> {
         Self::from_json_str_with(text, &[])

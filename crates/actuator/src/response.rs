@@ -160,3 +160,56 @@ pub fn uniform_times(t_end: f64, n: usize) -> Vec<f64> {
             .collect(),
     }
 }
+
+/// Steady-state temperatures of the heating process.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct SteadySummary {
+    /// Mean rise of a beam [K].
+    #[serde(rename = "beam_mean_rise_K")]
+    pub beam_mean_rise_k: f64,
+    /// Rise at the middle of the shuttle [K].
+    #[serde(rename = "shuttle_mid_rise_K")]
+    pub shuttle_mid_rise_k: f64,
+    /// Largest rise anywhere [K].
+    #[serde(rename = "max_rise_K")]
+    pub max_rise_k: f64,
+}
+
+/// The design summary both solvers report.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Summary {
+    /// Electrical resistance anchor to anchor [Ω].
+    pub resistance_ohm: f64,
+    /// Joule power [W].
+    #[serde(rename = "power_W")]
+    pub power_w: f64,
+    /// Area ratio H = As/(m·Ab).
+    #[serde(rename = "area_ratio_H")]
+    pub area_ratio_h: f64,
+    /// Beam length Lb [m].
+    pub beam_length_m: f64,
+    /// Substrate loss coefficient ε0 [W/(m³·K)].
+    #[serde(rename = "loss_coefficient_W_per_m3K")]
+    pub loss_coefficient_w_per_m3k: f64,
+    /// Shape factor S (1 in vacuum).
+    pub shape_factor: f64,
+    /// Steady state of heating.
+    pub steady: SteadySummary,
+    /// Eigenvalues λ_n of the excited (symmetric) modes [1/m], ascending.
+    pub eigenvalues_per_m: Vec<f64>,
+    /// Time constants 1/(ε + k̂λ_n²) [s].
+    pub time_constants_s: Vec<f64>,
+    /// Rise time of the beam-mean rise, 10 %–90 % on heating [s].
+    pub rise_time_s: f64,
+    /// Steady shuttle displacement under the load [m].
+    pub displacement_m: f64,
+    /// Blocked force at steady state [N].
+    #[serde(rename = "blocked_force_N")]
+    pub blocked_force_n: f64,
+    /// Output force at the initial position net of the load, eq. (43) [N].
+    #[serde(rename = "force_N")]
+    pub force_n: f64,
+    /// Output stiffness of the actuator [N/m].
+    #[serde(rename = "stiffness_N_per_m")]
+    pub stiffness_n_per_m: f64,
+}

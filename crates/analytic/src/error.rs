@@ -1,0 +1,23 @@
+//! Errors of the analytical solver.
+
+/// Why the closed-form model cannot answer.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum AnalyticError {
+    /// A solver setting outside its valid range.
+    #[error("analytic solver option {field} = {value:e} is out of range: valid range is {range}")]
+    InvalidOption {
+        /// Option name.
+        field: &'static str,
+        /// Value given.
+        value: f64,
+        /// Valid range.
+        range: &'static str,
+    },
+    /// A requested time that is negative or not finite.
+    #[error("time = {time:e} s is out of range: valid range is [0, ∞) s")]
+    InvalidTime {
+        /// The time given [s].
+        time: f64,
+    },
+}

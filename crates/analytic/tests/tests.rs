@@ -1,0 +1,9 @@
+//! Regression and verification tests of the closed-form solution.
+
+mod analytic {
+    pub mod common;
+    mod modes;
+    mod properties;
+    mod series;
+    mod steady;
+}

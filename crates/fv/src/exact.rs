@@ -34,7 +34,7 @@ pub(crate) struct Modes {
     lambda: Vec<f64>,
     /// Mode shapes φ_n, column-major N×N (mode n contiguous).
     phi: Vec<f64>,
-    /// Heating amplitudes a_n = φ_nᵀs/λ_n [K·√(J/K)].
+    /// Heating amplitudes a_n = φ_nᵀs/λ_n = φ_nᵀCθ_ss [K·√(J/K)].
     a: Vec<f64>,
     /// Cooling amplitudes a_n·(1 − e^{−λ_n t_h}).
     a_cool: Vec<f64>,
@@ -73,26 +73,47 @@ impl Modes {
             params,
         )
         .map_err(|_| FvError::Eigen { unknowns: n })?;
-        let lambda: Vec<f64> = (0..n).map(|j| s[j]).collect();
-        if lambda.iter().any(|l| !(l.is_finite() && *l > 0.0)) {
-            return Err(FvError::Eigen { unknowns: n });
-        }
         let mut phi = vec![0.0; n * n];
         for j in 0..n {
             for i in 0..n {
                 phi[j * n + i] = u[(i, j)] * d[i];
             }
         }
+        // The eigensolver's eigenvalues carry an absolute error of ~ε·λ_max, which is a
+        // relative error of ~ε·λ_max/λ_1 ≈ 1e-11 for the slow modes that matter most.
+        // The Rayleigh quotient written as a sum of positive terms,
+        // λ = Σ G_{i+½}(φ_i − φ_{i+1})² + G_L·φ_1² + G_R·φ_N² + Σ E_i·φ_i² (φᵀCφ = 1),
+        // is accurate to a few ulps relative for every mode.
+        let lambda: Vec<f64> = (0..n)
+            .map(|j| {
+                let p = &phi[j * n..(j + 1) * n];
+                let mut q = sys.g_left * p[0] * p[0] + sys.g_right * p[n - 1] * p[n - 1];
+                for i in 0..n {
+                    q += sys.loss[i] * p[i] * p[i];
+                    if i + 1 < n {
+                        q += sys.face[i] * (p[i] - p[i + 1]).powi(2);
+                    }
+                }
+                let norm: f64 = p.iter().zip(&sys.cap).map(|(x, c)| c * x * x).sum();
+                q / norm
+            })
+            .collect();
+        if lambda.iter().any(|l| !(l.is_finite() && *l > 0.0)) {
+            return Err(FvError::Eigen { unknowns: n });
+        }
+        // a_n = φ_nᵀs/λ_n = φ_nᵀ·C·θ_ss: the projection of the steady state, which needs no
+        // division by λ_n and makes θ(0) = θ_ss − Σ a_n φ_n vanish to round-off.
+        let steady = sys.steady();
+        let c_steady: Vec<f64> = steady.iter().zip(&sys.cap).map(|(t, c)| t * c).collect();
         let a: Vec<f64> = (0..n)
             .map(|j| {
                 let col = &phi[j * n..(j + 1) * n];
-                col.iter().zip(&sys.source).map(|(p, s)| p * s).sum::<f64>() / lambda[j]
+                col.iter().zip(&c_steady).map(|(p, s)| p * s).sum::<f64>()
             })
             .collect();
         let a_cool: Vec<f64> = (0..n)
             .map(|j| a[j] * -(-lambda[j] * heating_time).exp_m1())
             .collect();
-        let steady = sys.steady();
         let scale = steady.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let phi_inf: Vec<f64> = (0..n)
             .map(|j| {
@@ -144,8 +165,8 @@ impl Modes {
     /// Adds `Σ_n coef_n·f(λ_n)·φ_n` over the active modes into `out`.
     fn accumulate(&self, out: &mut [f64], coef: &[f64], count: usize, f: impl Fn(f64) -> f64) {
         let n = self.n;
-        for j in 0..count {
-            let c = coef[j] * f(self.lambda[j]);
+        for (j, (&cj, &lj)) in coef.iter().zip(&self.lambda).enumerate().take(count) {
+            let c = cj * f(lj);
             if c == 0.0 {
                 continue;
             }

@@ -352,18 +352,18 @@ impl System {
         };
         let mut integral = 0.0;
         let mut left = 0.0;
-        for i in 0..nb {
-            let right = left + self.width[i];
+        for (i, (&w, &th)) in self.width[..nb].iter().zip(theta).enumerate() {
+            let right = left + w;
             let lo = a.max(left);
             let hi = b.min(right);
             if hi > lo {
                 if lo == left && hi == right {
-                    integral += theta[i] * self.width[i];
+                    integral += th * w;
                 } else {
                     let (xm, ym) = node(i as isize - 1);
                     let (xp, yp) = node(i as isize + 1);
                     let slope = (yp - ym) / (xp - xm);
-                    integral += (hi - lo) * (theta[i] + slope * (0.5 * (lo + hi) - self.centre[i]));
+                    integral += (hi - lo) * (th + slope * (0.5 * (lo + hi) - self.centre[i]));
                 }
             }
             left = right;

@@ -1,0 +1,8 @@
+//! Integration tests of the finite-volume solver, one binary with topic modules.
+
+mod common;
+
+mod convergence;
+mod cvode;
+mod errors;
+mod invariants;

@@ -137,12 +137,7 @@ impl Design {
         let (shape_factor, loss_coefficient) = match env.medium {
             Medium::Vacuum => (1.0, 0.0),
             Medium::Air => {
-                let s = shape_factor(
-                    env.shape_factor,
-                    g.thickness,
-                    g.beam_width,
-                    g.air_gap,
-                );
+                let s = shape_factor(env.shape_factor, g.thickness, g.beam_width, g.air_gap);
                 (s, env.air_conductivity * s / (g.thickness * g.air_gap))
             }
         };

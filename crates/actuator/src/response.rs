@@ -88,7 +88,8 @@ impl Trajectory {
             t.beam_mean_rise_k.push(s.beam_mean_rise);
             t.shuttle_mid_rise_k.push(s.shuttle_mid_rise);
             t.max_rise_k.push(s.max_rise);
-            t.displacement_m.push(mechanics.displacement(&s.segment_rise));
+            t.displacement_m
+                .push(mechanics.displacement(&s.segment_rise));
             t.force_n.push(mechanics.force(&s.segment_rise));
         }
         t

@@ -21,7 +21,7 @@
 use std::f64::consts::PI;
 
 use etact_actuator::{
-    Design, MAX_SEGMENTS, Mechanics, Phase, Profile, Summary, SteadySummary, ThermalSample,
+    Design, MAX_SEGMENTS, Mechanics, Phase, Profile, SteadySummary, Summary, ThermalSample,
 };
 
 use crate::error::AnalyticError;
@@ -293,7 +293,8 @@ impl AnalyticModel {
             let idx = self.terms.len() + 1;
             let mode = Mode::symmetric(&self.geom, idx);
             let lam = mode.lambda;
-            let source = 2.0 * qb_k * mode.beam_integral(0.0, lb) + h * qs_k * mode.shuttle_integral(a);
+            let source =
+                2.0 * qb_k * mode.beam_integral(0.0, lb) + h * qs_k * mode.shuttle_integral(a);
             let coef = -source / ((lam * lam + r2) * mode.norm);
             let mut segments = [0.0; MAX_SEGMENTS];
             for (i, seg) in d.segments.iter().enumerate() {
@@ -415,7 +416,11 @@ impl AnalyticModel {
         self.extend_to(terms);
         let total = self.design.total_length;
         let half = self.geom.lb + self.geom.a;
-        let p = if x <= half { x.max(0.0) } else { (total - x).max(0.0) };
+        let p = if x <= half {
+            x.max(0.0)
+        } else {
+            (total - x).max(0.0)
+        };
         let w: Vec<f64> = self.terms[..terms.min(self.terms.len())]
             .iter()
             .map(|t| (-t.mu * tau).exp())
@@ -668,8 +673,16 @@ impl NodeTable {
                 }
             }
         };
-        let seg_lo = if jbest <= self.interface { 0 } else { self.interface };
-        let seg_hi = if jbest < self.interface { self.interface } else { last };
+        let seg_lo = if jbest <= self.interface {
+            0
+        } else {
+            self.interface
+        };
+        let seg_hi = if jbest < self.interface {
+            self.interface
+        } else {
+            last
+        };
         if jbest > seg_lo && jbest < seg_hi {
             try_vertex(jbest - 1, jbest, jbest + 1);
         } else if jbest == self.interface {

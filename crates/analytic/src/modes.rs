@@ -92,7 +92,8 @@ impl ModeGeometry {
             if !(next > lo && next < hi) {
                 next = 0.5 * (lo + hi);
             }
-            if (next - x).abs() <= 2.0 * f64::EPSILON * x.abs() || hi - lo <= 4.0 * f64::EPSILON * hi
+            if (next - x).abs() <= 2.0 * f64::EPSILON * x.abs()
+                || hi - lo <= 4.0 * f64::EPSILON * hi
             {
                 return next;
             }

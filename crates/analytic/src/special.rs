@@ -11,23 +11,33 @@ pub(crate) fn sinh_sinh_over_cosh(a: f64, b: f64) -> f64 {
 
 /// tanh(z)/z, with the value 1 at z = 0.
 pub(crate) fn tanhc(z: f64) -> f64 {
-    if z.abs() < 1e-8 { 1.0 - z * z / 3.0 } else { z.tanh() / z }
+    if z.abs() < 1e-8 {
+        1.0 - z * z / 3.0
+    } else {
+        z.tanh() / z
+    }
 }
 
 /// z/tanh(z), with the value 1 at z = 0.
 pub(crate) fn z_coth_z(z: f64) -> f64 {
-    if z.abs() < 1e-8 { 1.0 + z * z / 3.0 } else { z / z.tanh() }
+    if z.abs() < 1e-8 {
+        1.0 + z * z / 3.0
+    } else {
+        z / z.tanh()
+    }
 }
 
 /// (1 − tanh(z)/z)/z², with the value 1/3 at z = 0.
 pub(crate) fn one_minus_tanhc_over_z2(z: f64) -> f64 {
     if z.abs() < 0.1 {
         // Maclaurin series of (1 − tanh z / z)/z²; the first omitted term is below
-        // 4e-3·z^10 < 4e-13 for |z| < 0.1.
+        // 1.5e-3·z^12 < 1.5e-15 for |z| < 0.1.
         let z2 = z * z;
         1.0 / 3.0
             + z2 * (-2.0 / 15.0
-                + z2 * (17.0 / 315.0 + z2 * (-62.0 / 2835.0 + z2 * (1382.0 / 155_925.0))))
+                + z2 * (17.0 / 315.0
+                    + z2 * (-62.0 / 2835.0
+                        + z2 * (1382.0 / 155_925.0 + z2 * (-21_844.0 / 6_081_075.0)))))
     } else {
         (1.0 - z.tanh() / z) / (z * z)
     }
@@ -46,7 +56,11 @@ pub(crate) fn sinh_minus_z_over_z3(z: f64) -> f64 {
 
 /// sinh(z)/z, with the value 1 at z = 0.
 pub(crate) fn sinhc(z: f64) -> f64 {
-    if z.abs() < 1e-8 { 1.0 + z * z / 6.0 } else { z.sinh() / z }
+    if z.abs() < 1e-8 {
+        1.0 + z * z / 6.0
+    } else {
+        z.sinh() / z
+    }
 }
 
 /// sinh(r·s)/sinh(r·L) for 0 ≤ s ≤ L (s/L when r = 0).
@@ -72,7 +86,7 @@ mod tests {
     fn series_branches_join_smoothly() {
         // At the switch-over point the series and the direct formula must agree to the
         // accuracy of the direct formula there (it loses ~3 digits to cancellation).
-        for z in [0.0999999, 0.1] {
+        for z in [0.0999999f64, 0.1] {
             let direct = (1.0 - z.tanh() / z) / (z * z);
             assert_relative_eq!(one_minus_tanhc_over_z2(z), direct, max_relative = 1e-12);
             let direct = (z.sinh() - z) / (z * z * z);
@@ -82,7 +96,7 @@ mod tests {
 
     #[test]
     fn stable_forms_match_naive_where_naive_is_good() {
-        for (a, b) in [(0.3, 0.7), (2.0, 1.0), (5.0, 0.01)] {
+        for (a, b) in [(0.3f64, 0.7f64), (2.0, 1.0), (5.0, 0.01)] {
             let naive = a.sinh() * b.sinh() / (a + b).cosh();
             assert_relative_eq!(sinh_sinh_over_cosh(a, b), naive, max_relative = 1e-13);
         }

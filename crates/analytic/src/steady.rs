@@ -189,7 +189,11 @@ impl SteadyState {
     pub fn anchor_gradient(&self) -> f64 {
         let z = self.r * self.lb;
         // d/ds sinh(rs)/sinh(rLb) at 0 = r/sinh(rLb) = 1/(Lb·sinhc(rLb)).
-        let homogeneous = if z > 700.0 { 0.0 } else { 1.0 / (self.lb * sinhc(z)) };
+        let homogeneous = if z > 700.0 {
+            0.0
+        } else {
+            1.0 / (self.lb * sinhc(z))
+        };
         0.5 * self.qb_k * self.lb * tanhc(0.5 * z) + self.interface_rise * homogeneous
     }
 

@@ -1,1 +1,547 @@
-fn main(){}
+//! `etact`: transient temperature, displacement and force of V- and Z-shaped
+//! electrothermal microactuators, from the closed-form model or the finite-volume
+//! simulation.
+
+use std::fmt::Display;
+use std::io::{self, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use etact_actuator::{
+    Design, Mechanics, PAPER_TABLE2_V_JSON, Params, Profile, Summary, ThermalSample, Trajectory,
+    uniform_times,
+};
+use etact_analytic::{AnalyticModel, AnalyticOptions};
+use etact_fv::{FvOptions, FvSolver, SolverStats};
+use serde_json::json;
+
+/// Largest number of output samples accepted (each row is ~100 bytes of output).
+const MAX_SAMPLES: usize = 10_000_000;
+/// Largest number of profile points accepted.
+const MAX_POINTS: usize = 10_000_000;
+
+#[derive(Parser)]
+#[command(
+    name = "etact",
+    version,
+    about = "Dynamics of V- and Z-shaped electrothermal microactuators",
+    long_about = "Dynamics of V- and Z-shaped electrothermal microactuators: temperature, \
+shuttle displacement and force over a heating step and the cooling that follows, from the \
+closed-form Fourier-series model (default) or an independent finite-volume simulation \
+integrated with SUNDIALS CVODE.\n\nParameters are a JSON file in SI units (see \
+data/paper-table2-v.json); without --params the paper's Table 2 V-shaped case in vacuum is \
+used. Exit codes: 0 success, 1 solver failure, 2 bad input."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Steady state, eigenvalues, time constants, rise time and mechanics of one design.
+    Summary {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        solver: SolverArgs,
+        /// Print one JSON object instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Number of excited modes to report (eigenvalues, time constants).
+        #[arg(long, default_value_t = 10, value_name = "N")]
+        modes: usize,
+    },
+    /// Time response over heating (drive.heating_time) then cooling (drive.cooling_time).
+    Simulate {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        solver: SolverArgs,
+        /// Output times [s] from the start of heating, comma separated (overrides --samples).
+        #[arg(
+            long,
+            value_delimiter = ',',
+            value_name = "T1,T2,...",
+            allow_negative_numbers = true
+        )]
+        times: Option<Vec<f64>>,
+        /// Number of equally spaced output times over the whole cycle.
+        #[arg(long, default_value_t = 801, value_name = "N")]
+        samples: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Csv)]
+        format: Format,
+    },
+    /// Temperature rise along the whole actuator at one time.
+    Profile {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        solver: SolverArgs,
+        /// Time [s] from the start of heating.
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        time: f64,
+        /// Number of equally spaced positions (analytic solver; the FV solver reports its
+        /// cell centres).
+        #[arg(long, default_value_t = 401, value_name = "N")]
+        points: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Csv)]
+        format: Format,
+    },
+}
+
+#[derive(Args)]
+struct Input {
+    /// Parameter file (JSON, SI units). Default: the paper's Table 2 V case in vacuum.
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Override one dotted key of the parameters, e.g. geometry.beam_width=4e-6
+    /// (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+}
+
+#[derive(Args)]
+struct SolverArgs {
+    /// Thermal solver.
+    #[arg(long, value_enum, default_value_t = Solver::Analytic)]
+    solver: Solver,
+    /// Analytic: absolute tolerance of the series truncation [K].
+    #[arg(
+        long,
+        default_value_t = AnalyticOptions::default().tolerance,
+        value_name = "K",
+        allow_negative_numbers = true
+    )]
+    tolerance: f64,
+    /// FV: cells per beam (default: beam-mean error below 0.01 K on the paper's cases).
+    #[arg(long, value_name = "N")]
+    cells_per_beam: Option<usize>,
+    /// FV: relative tolerance of CVODE.
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    rtol: Option<f64>,
+    /// FV: absolute tolerance of CVODE [K].
+    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    atol: Option<f64>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Solver {
+    /// Closed-form Fourier series.
+    Analytic,
+    /// Finite volumes integrated with CVODE.
+    Fv,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Csv,
+    Json,
+}
+
+/// A failure with its exit code: 2 for bad input, 1 for a solver or output failure.
+struct Failure {
+    code: u8,
+    message: String,
+}
+
+fn input_error(e: impl Display) -> Failure {
+    Failure {
+        code: 2,
+        message: e.to_string(),
+    }
+}
+
+fn solver_error(e: impl Display) -> Failure {
+    Failure {
+        code: 1,
+        message: e.to_string(),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => {
+            eprintln!("etact: error: {}", f.message);
+            ExitCode::from(f.code)
+        }
+    }
+}
+
+fn load_design(input: &Input) -> Result<Design, Failure> {
+    let text = match &input.params {
+        Some(path) => std::fs::read_to_string(path).map_err(|e| {
+            input_error(format!(
+                "cannot read parameter file {}: {e}",
+                path.display()
+            ))
+        })?,
+        None => PAPER_TABLE2_V_JSON.to_string(),
+    };
+    let overrides: Vec<&str> = input.set.iter().map(String::as_str).collect();
+    let params = Params::from_json_str_with(&text, &overrides).map_err(input_error)?;
+    Design::new(&params).map_err(input_error)
+}
+
+/// The thermal solver chosen on the command line.
+enum Thermal {
+    Analytic(Box<AnalyticModel>),
+    Fv(Box<FvSolver>),
+}
+
+impl Thermal {
+    fn new(design: &Design, args: &SolverArgs) -> Result<Self, Failure> {
+        match args.solver {
+            Solver::Analytic => {
+                if args.cells_per_beam.is_some() || args.rtol.is_some() || args.atol.is_some() {
+                    return Err(input_error(
+                        "--cells-per-beam, --rtol and --atol apply to --solver fv only",
+                    ));
+                }
+                let opts = AnalyticOptions {
+                    tolerance: args.tolerance,
+                    ..Default::default()
+                };
+                Ok(Self::Analytic(Box::new(
+                    AnalyticModel::with_options(design, opts).map_err(input_error)?,
+                )))
+            }
+            Solver::Fv => {
+                let mut opts = FvOptions::default();
+                if let Some(n) = args.cells_per_beam {
+                    opts.cells_per_beam = n;
+                }
+                if let Some(r) = args.rtol {
+                    opts.rtol = r;
+                }
+                if let Some(a) = args.atol {
+                    opts.atol = a;
+                }
+                Ok(Self::Fv(Box::new(
+                    FvSolver::new(design, &opts).map_err(input_error)?,
+                )))
+            }
+        }
+    }
+
+    fn samples(
+        &mut self,
+        times: &[f64],
+    ) -> Result<(Vec<ThermalSample>, Option<SolverStats>), Failure> {
+        match self {
+            Self::Analytic(m) => Ok((m.samples(times).map_err(input_error)?, None)),
+            Self::Fv(s) => {
+                let (samples, stats) = s.solve_cvode(times).map_err(solver_error)?;
+                Ok((samples, Some(stats)))
+            }
+        }
+    }
+}
+
+fn check_time(field: &str, t: f64) -> Result<(), Failure> {
+    if t.is_finite() && t >= 0.0 {
+        Ok(())
+    } else {
+        Err(input_error(format!(
+            "{field} = {t:e} is out of range: valid range is [0, ∞) s"
+        )))
+    }
+}
+
+fn run(cli: Cli) -> Result<(), Failure> {
+    let stdout = io::stdout();
+    let mut out = io::BufWriter::new(stdout.lock());
+    match cli.command {
+        Command::Summary {
+            input,
+            solver,
+            json,
+            modes,
+        } => {
+            if !(1..=10_000).contains(&modes) {
+                return Err(input_error(format!(
+                    "--modes = {modes} is out of range: valid range is 1..=10000"
+                )));
+            }
+            let design = load_design(&input)?;
+            let mut thermal = Thermal::new(&design, &solver)?;
+            let (summary, stats) = summarise(&design, &mut thermal, modes)?;
+            if json {
+                let mut value = serde_json::to_value(&summary).map_err(solver_error)?;
+                value["solver"] = json!(match solver.solver {
+                    Solver::Analytic => "analytic",
+                    Solver::Fv => "fv",
+                });
+                if let Some(s) = stats {
+                    value["solver_stats"] = serde_json::to_value(s).map_err(solver_error)?;
+                }
+                writeln!(
+                    out,
+                    "{}",
+                    serde_json::to_string_pretty(&value).map_err(solver_error)?
+                )
+                .map_err(solver_error)?;
+            } else {
+                print_summary(&mut out, &design, &summary, stats.as_ref()).map_err(solver_error)?;
+            }
+        }
+        Command::Simulate {
+            input,
+            solver,
+            times,
+            samples,
+            format,
+        } => {
+            let design = load_design(&input)?;
+            let d = &design.params.drive;
+            let times = match times {
+                Some(t) => {
+                    if t.is_empty() || t.len() > MAX_SAMPLES {
+                        return Err(input_error(format!(
+                            "--times has {} values: valid range is 1..={MAX_SAMPLES}",
+                            t.len()
+                        )));
+                    }
+                    for &x in &t {
+                        check_time("--times", x)?;
+                    }
+                    t
+                }
+                None => {
+                    if !(2..=MAX_SAMPLES).contains(&samples) {
+                        return Err(input_error(format!(
+                            "--samples = {samples} is out of range: valid range is 2..={MAX_SAMPLES}"
+                        )));
+                    }
+                    uniform_times(d.heating_time + d.cooling_time, samples)
+                }
+            };
+            let mut thermal = Thermal::new(&design, &solver)?;
+            let (samples, stats) = thermal.samples(&times)?;
+            let traj = Trajectory::from_samples(&samples, &Mechanics::closed_form(&design));
+            match format {
+                Format::Csv => traj.write_csv(&mut out).map_err(solver_error)?,
+                Format::Json => {
+                    let mut value = serde_json::to_value(&traj).map_err(solver_error)?;
+                    if let Some(s) = stats {
+                        value["solver_stats"] = serde_json::to_value(s).map_err(solver_error)?;
+                    }
+                    writeln!(
+                        out,
+                        "{}",
+                        serde_json::to_string(&value).map_err(solver_error)?
+                    )
+                    .map_err(solver_error)?;
+                }
+            }
+        }
+        Command::Profile {
+            input,
+            solver,
+            time,
+            points,
+            format,
+        } => {
+            check_time("--time", time)?;
+            if !(2..=MAX_POINTS).contains(&points) {
+                return Err(input_error(format!(
+                    "--points = {points} is out of range: valid range is 2..={MAX_POINTS}"
+                )));
+            }
+            let design = load_design(&input)?;
+            let profile: Profile = match Thermal::new(&design, &solver)? {
+                Thermal::Analytic(mut m) => m.profile(time, points).map_err(input_error)?,
+                Thermal::Fv(s) => s.profile(time).map_err(solver_error)?,
+            };
+            match format {
+                Format::Csv => profile.write_csv(&mut out).map_err(solver_error)?,
+                Format::Json => writeln!(
+                    out,
+                    "{}",
+                    serde_json::to_string(&profile).map_err(solver_error)?
+                )
+                .map_err(solver_error)?,
+            }
+        }
+    }
+    out.flush().map_err(solver_error)
+}
+
+/// The summary from either solver.
+fn summarise(
+    design: &Design,
+    thermal: &mut Thermal,
+    modes: usize,
+) -> Result<(Summary, Option<SolverStats>), Failure> {
+    match thermal {
+        Thermal::Analytic(m) => Ok((m.summary(modes), None)),
+        Thermal::Fv(s) => {
+            let mech = Mechanics::closed_form(design);
+            let steady = s.steady_state().sample;
+            let rates = s.decay_rates().map_err(solver_error)?;
+            let n = modes.min(rates.len());
+            let eigen: Vec<f64> = rates[..n]
+                .iter()
+                .map(|mu| ((mu - design.loss_rate).max(0.0) / design.diffusivity).sqrt())
+                .collect();
+            let (rise_time, stats) = fv_rise_time(s, steady.beam_mean_rise)?;
+            Ok((
+                Summary {
+                    resistance_ohm: design.resistance,
+                    power_w: design.power,
+                    area_ratio_h: design.area_ratio,
+                    beam_length_m: design.beam_length,
+                    loss_coefficient_w_per_m3k: design.loss_coefficient,
+                    shape_factor: design.shape_factor,
+                    steady: etact_actuator::SteadySummary {
+                        beam_mean_rise_k: steady.beam_mean_rise,
+                        shuttle_mid_rise_k: steady.shuttle_mid_rise,
+                        max_rise_k: steady.max_rise,
+                    },
+                    eigenvalues_per_m: eigen,
+                    time_constants_s: rates[..n].iter().map(|mu| 1.0 / mu).collect(),
+                    rise_time_s: rise_time,
+                    displacement_m: mech.displacement(&steady.segment_rise),
+                    blocked_force_n: mech.blocked_force(&steady.segment_rise),
+                    force_n: mech.force(&steady.segment_rise),
+                    stiffness_n_per_m: mech.stiffness,
+                },
+                Some(stats),
+            ))
+        }
+    }
+}
+
+/// Rise time (10 %–90 % of the steady beam-mean rise) of the FV simulation: CVODE on a
+/// dense time grid over the heating, then linear interpolation of the crossings.
+fn fv_rise_time(s: &FvSolver, steady_mean: f64) -> Result<(f64, SolverStats), Failure> {
+    let th = s.heating_time();
+    let times = uniform_times(th, 4001);
+    let (samples, stats) = s.solve_cvode(&times).map_err(solver_error)?;
+    let crossing = |level: f64| -> Result<f64, Failure> {
+        let target = level * steady_mean;
+        for w in samples.windows(2) {
+            let (a, b) = (w[0].beam_mean_rise, w[1].beam_mean_rise);
+            if a < target && b >= target {
+                return Ok(w[0].time + (target - a) / (b - a) * (w[1].time - w[0].time));
+            }
+        }
+        Err(solver_error(format!(
+            "the beam-mean rise does not reach {:.0} % of its steady value within the heating time {th:e} s",
+            100.0 * level
+        )))
+    };
+    Ok((crossing(0.9)? - crossing(0.1)?, stats))
+}
+
+fn print_summary(
+    out: &mut impl Write,
+    design: &Design,
+    s: &Summary,
+    stats: Option<&SolverStats>,
+) -> io::Result<()> {
+    let p = &design.params;
+    writeln!(
+        out,
+        "{:?}-shaped actuator, {} beam pairs, in {:?}, U = {} V",
+        p.geometry.shape, p.geometry.beam_pairs, p.environment.medium, p.drive.voltage
+    )?;
+    let row = |out: &mut dyn Write, name: &str, value: String, unit: &str| {
+        writeln!(out, "  {name:<34} {value:>14} {unit}")
+    };
+    row(
+        out,
+        "beam length Lb",
+        format!("{:.3}", s.beam_length_m * 1e6),
+        "µm",
+    )?;
+    row(out, "area ratio H", format!("{:.4}", s.area_ratio_h), "")?;
+    row(out, "resistance", format!("{:.3}", s.resistance_ohm), "Ω")?;
+    row(out, "power", format!("{:.4}", s.power_w * 1e3), "mW")?;
+    row(
+        out,
+        "substrate loss ε0",
+        format!("{:.4e}", s.loss_coefficient_w_per_m3k),
+        "W/(m³·K)",
+    )?;
+    row(
+        out,
+        "steady beam-mean rise",
+        format!("{:.3}", s.steady.beam_mean_rise_k),
+        "K",
+    )?;
+    row(
+        out,
+        "steady shuttle-centre rise",
+        format!("{:.3}", s.steady.shuttle_mid_rise_k),
+        "K",
+    )?;
+    row(
+        out,
+        "steady maximum rise",
+        format!("{:.3}", s.steady.max_rise_k),
+        "K",
+    )?;
+    row(
+        out,
+        "rise time (10-90 %, beam mean)",
+        format!("{:.4}", s.rise_time_s * 1e3),
+        "ms",
+    )?;
+    row(
+        out,
+        "first time constant",
+        format!("{:.4}", s.time_constants_s[0] * 1e3),
+        "ms",
+    )?;
+    row(
+        out,
+        "steady displacement",
+        format!("{:.4}", s.displacement_m * 1e6),
+        "µm",
+    )?;
+    row(
+        out,
+        "blocked force",
+        format!("{:.4}", s.blocked_force_n * 1e6),
+        "µN",
+    )?;
+    row(
+        out,
+        "output stiffness",
+        format!("{:.4}", s.stiffness_n_per_m),
+        "N/m",
+    )?;
+    writeln!(
+        out,
+        "  excited modes:       λ [1/m]        time constant [µs]"
+    )?;
+    for (i, (l, t)) in s
+        .eigenvalues_per_m
+        .iter()
+        .zip(&s.time_constants_s)
+        .enumerate()
+    {
+        writeln!(out, "  {:>4} {:>20.3} {:>20.4}", i + 1, l, t * 1e6)?;
+    }
+    if let Some(st) = stats {
+        writeln!(
+            out,
+            "  CVODE: {} steps, {} RHS evaluations, {} Jacobian evaluations, {} error-test failures",
+            st.steps, st.rhs_evals, st.jac_evals, st.error_test_failures
+        )?;
+    }
+    Ok(())
+}

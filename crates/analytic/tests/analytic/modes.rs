@@ -10,7 +10,12 @@ use super::common::{design_with, integrate};
 fn geometries() -> Vec<ModeGeometry> {
     let mut g = Vec::new();
     for h in [0.01, 0.2, 1.0, 3.0, 15.0, 150.0, 1e4] {
-        for (lb, a) in [(176e-6, 30e-6), (180e-6, 30e-6), (90e-6, 45e-6), (50e-6, 200e-6)] {
+        for (lb, a) in [
+            (176e-6, 30e-6),
+            (180e-6, 30e-6),
+            (90e-6, 45e-6),
+            (50e-6, 200e-6),
+        ] {
             g.push(ModeGeometry { lb, a, h });
         }
     }
@@ -20,7 +25,11 @@ fn geometries() -> Vec<ModeGeometry> {
 #[test]
 fn uniform_wire_eigenvalues_when_h_is_one() {
     // H = 1: symmetric modes of a wire of length L are sin(jπx/L), j odd.
-    let g = ModeGeometry { lb: 176e-6, a: 30e-6, h: 1.0 };
+    let g = ModeGeometry {
+        lb: 176e-6,
+        a: 30e-6,
+        h: 1.0,
+    };
     let l = 2.0 * (g.lb + g.a);
     for n in 1..=200 {
         let expected = (2 * n - 1) as f64 * PI / l;
@@ -65,13 +74,20 @@ fn roots_satisfy_eq19_and_alternate_between_families() {
             // |dF/dλ| = ρ·Θ'(λ) at a root.
             for (lam, f) in [(s, g.symmetric_factor(s)), (a, g.antisymmetric_factor(a))] {
                 let rho = ((g.h * (lam * g.lb).sin()).powi(2) + (lam * g.lb).cos().powi(2)).sqrt();
-                let tol = 16.0 * f64::EPSILON * rho * (lam * g.theta_derivative(lam) + g.theta(lam));
+                let tol =
+                    16.0 * f64::EPSILON * rho * (lam * g.theta_derivative(lam) + g.theta(lam));
                 assert!(f.abs() <= tol, "{g:?} n = {n}: {f} > {tol}");
             }
             let full_s = g.theta_full(s) / PI;
             let full_a = g.theta_full(a) / PI;
-            assert!((full_s - (2 * n - 1) as f64).abs() < 1e-6, "{g:?} n = {n}: {full_s}");
-            assert!((full_a - (2 * n) as f64).abs() < 1e-6, "{g:?} n = {n}: {full_a}");
+            assert!(
+                (full_s - (2 * n - 1) as f64).abs() < 1e-6,
+                "{g:?} n = {n}: {full_s}"
+            );
+            assert!(
+                (full_a - (2 * n) as f64).abs() < 1e-6,
+                "{g:?} n = {n}: {full_a}"
+            );
         }
     }
 }
@@ -96,7 +112,9 @@ fn fine_scan_finds_the_same_number_of_roots() {
             f_prev = f;
         }
         let lam_end = steps as f64 * step;
-        let computed = (1..).take_while(|&n| g.symmetric_eigenvalue(n) < lam_end).count();
+        let computed = (1..)
+            .take_while(|&n| g.symmetric_eigenvalue(n) < lam_end)
+            .count();
         assert_eq!(count, computed, "{g:?}");
         assert_eq!(g.symmetric_count_below(lam_end), computed, "{g:?}");
     }
@@ -105,7 +123,11 @@ fn fine_scan_finds_the_same_number_of_roots() {
 #[test]
 fn paper_case_near_coincident_pair_is_resolved() {
     // PAPER-NOTES: for Table 2, roots of the two families near 17 600 and 18 456 1/m.
-    let g = ModeGeometry { lb: 176.045e-6, a: 30e-6, h: 15.0 };
+    let g = ModeGeometry {
+        lb: 176.045e-6,
+        a: 30e-6,
+        h: 15.0,
+    };
     let s2 = g.symmetric_eigenvalue(2);
     let a1 = g.antisymmetric_eigenvalue(1);
     assert!((s2 - 18_456.0).abs() < 1.0, "{s2}");
@@ -118,7 +140,11 @@ fn paper_case_near_coincident_pair_is_resolved() {
 fn eigenfunctions_are_orthogonal_under_the_h_weight() {
     // ⟨X_n, X_m⟩_ω = δ_nm·norm by quadrature on the half domain (symmetric functions),
     // including the Z geometry Lb = 3Ls where sin(λLb) = 0 at modes 7, 21, 35, ….
-    for (lb, a, h) in [(176.045e-6, 30e-6, 15.0), (180e-6, 30e-6, 15.0), (100e-6, 80e-6, 0.3)] {
+    for (lb, a, h) in [
+        (176.045e-6, 30e-6, 15.0),
+        (180e-6, 30e-6, 15.0),
+        (100e-6, 80e-6, 0.3),
+    ] {
         let g = ModeGeometry { lb, a, h };
         let modes: Vec<Mode> = (1..=40).map(|n| Mode::symmetric(&g, n)).collect();
         for (i, mi) in modes.iter().enumerate() {
@@ -140,7 +166,11 @@ fn eigenfunctions_are_orthogonal_under_the_h_weight() {
 fn eigenfunctions_satisfy_the_interface_conditions() {
     // Continuity and X_b' = H X_s' at the interface, and X(L − x) = X(x) by propagating
     // the right beam's sine from the right anchor (independent of the half-domain form).
-    let g = ModeGeometry { lb: 180e-6, a: 30e-6, h: 15.0 };
+    let g = ModeGeometry {
+        lb: 180e-6,
+        a: 30e-6,
+        h: 15.0,
+    };
     for n in 1..=60 {
         let m = Mode::symmetric(&g, n);
         let l = m.lambda;

@@ -4,8 +4,23 @@ use etact_actuator::{Design, Params};
 use etact_analytic::AnalyticModel;
 use proptest::prelude::*;
 
-fn design(shape_z: bool, air: bool, h0: f64, h1: f64, ls: f64, l0: f64, f2: f64, f3: f64, m: u32) -> Design {
-    let mut p = if shape_z { Params::paper_z() } else { Params::paper_v() };
+#[allow(clippy::too_many_arguments)] // one argument per sampled design parameter
+fn design(
+    shape_z: bool,
+    air: bool,
+    h0: f64,
+    h1: f64,
+    ls: f64,
+    l0: f64,
+    f2: f64,
+    f3: f64,
+    m: u32,
+) -> Design {
+    let mut p = if shape_z {
+        Params::paper_z()
+    } else {
+        Params::paper_v()
+    };
     p.geometry.beam_width = h0;
     p.geometry.shuttle_width = h1;
     p.geometry.shuttle_length = ls;
@@ -13,7 +28,11 @@ fn design(shape_z: bool, air: bool, h0: f64, h1: f64, ls: f64, l0: f64, f2: f64,
     p.geometry.offset = f2 * l0;
     p.geometry.z_shuttle_segment = Some(f3 * l0);
     p.geometry.beam_pairs = m;
-    p.environment.medium = if air { etact_actuator::Medium::Air } else { etact_actuator::Medium::Vacuum };
+    p.environment.medium = if air {
+        etact_actuator::Medium::Air
+    } else {
+        etact_actuator::Medium::Vacuum
+    };
     Design::new(&p).unwrap()
 }
 

@@ -51,13 +51,22 @@ fn truncation_meets_the_stated_tolerance() {
         let mut times = vec![1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 4e-3];
         times.extend([th, th + 1e-9, th + 1e-7, th + 1e-6, th + 1e-4, 2.0 * th]);
         let mut coarse = AnalyticModel::new(&d).unwrap();
-        let tight = AnalyticOptions { tolerance: 1e-11, ..Default::default() };
+        let tight = AnalyticOptions {
+            tolerance: 1e-11,
+            ..Default::default()
+        };
         let mut fine = AnalyticModel::with_options(&d, tight).unwrap();
         let a = coarse.samples(&times).unwrap();
         let b = fine.samples(&times).unwrap();
         for (sa, sb) in a.iter().zip(&b) {
-            assert!((sa.beam_mean_rise - sb.beam_mean_rise).abs() <= 1e-6, "{name} {sa:?}");
-            assert!((sa.shuttle_mid_rise - sb.shuttle_mid_rise).abs() <= 1e-6, "{name} {sa:?}");
+            assert!(
+                (sa.beam_mean_rise - sb.beam_mean_rise).abs() <= 1e-6,
+                "{name} {sa:?}"
+            );
+            assert!(
+                (sa.shuttle_mid_rise - sb.shuttle_mid_rise).abs() <= 1e-6,
+                "{name} {sa:?}"
+            );
             for i in 0..3 {
                 assert!((sa.segment_rise[i] - sb.segment_rise[i]).abs() <= 1e-6);
             }
@@ -98,7 +107,11 @@ fn cooling_equals_projection_of_the_switch_off_state() {
                 .sum();
             // Quadrature of a field known to ~1e-9 K, 60 modes: agreement to 1e-6 K
             // relative to the ~400 K scale.
-            assert!((centre - s.shuttle_mid_rise).abs() < 1e-4, "{name} dt = {dt}: {centre} vs {}", s.shuttle_mid_rise);
+            assert!(
+                (centre - s.shuttle_mid_rise).abs() < 1e-4,
+                "{name} dt = {dt}: {centre} vs {}",
+                s.shuttle_mid_rise
+            );
         }
     }
 }
@@ -134,14 +147,21 @@ fn heating_is_monotone_and_cooling_returns_to_ambient() {
         let cooling: Vec<_> = s.iter().filter(|x| x.time > th).collect();
         for w in heating.windows(2) {
             assert!(w[1].beam_mean_rise >= w[0].beam_mean_rise - 1e-6, "{name}");
-            assert!(w[1].shuttle_mid_rise >= w[0].shuttle_mid_rise - 1e-6, "{name}");
+            assert!(
+                w[1].shuttle_mid_rise >= w[0].shuttle_mid_rise - 1e-6,
+                "{name}"
+            );
         }
         for w in cooling.windows(2) {
             assert!(w[1].beam_mean_rise <= w[0].beam_mean_rise + 1e-6, "{name}");
         }
         let last = s.last().unwrap();
         let steady = m.steady().beam_mean_rise();
-        assert!(last.beam_mean_rise < 1e-3 * steady, "{name}: {}", last.beam_mean_rise);
+        assert!(
+            last.beam_mean_rise < 1e-3 * steady,
+            "{name}: {}",
+            last.beam_mean_rise
+        );
         assert!(s.iter().all(|x| x.max_rise >= x.shuttle_mid_rise - 1e-9));
         assert!(s.iter().all(|x| x.max_rise.is_finite()));
     }
@@ -158,7 +178,10 @@ fn max_rise_matches_a_dense_profile() {
             // The node search refines by a parabola; the dense profile has a spacing of
             // 2e-8 m, so the two agree to ~1e-6 of the peak.
             assert_relative_eq!(s.max_rise, dense, max_relative = 1e-6);
-            assert!(s.max_rise >= dense - 1e-9, "{name}: node maximum below a sampled value");
+            assert!(
+                s.max_rise >= dense - 1e-9,
+                "{name}: node maximum below a sampled value"
+            );
         }
     }
 }

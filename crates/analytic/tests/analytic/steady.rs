@@ -40,7 +40,11 @@ fn vacuum_means_match_the_closed_forms() {
         let mean = u * u * h * lb * (4.0 * h * lb + 3.0 * ls)
             / (12.0 * k * rho * (2.0 * h * lb + ls).powi(2));
         assert_relative_eq!(w.beam_mean_rise(), mean, max_relative = 1e-13);
-        assert_relative_eq!(w.shuttle_mid_rise(), u * u / (8.0 * k * rho), max_relative = 1e-13);
+        assert_relative_eq!(
+            w.shuttle_mid_rise(),
+            u * u / (8.0 * k * rho),
+            max_relative = 1e-13
+        );
     }
 }
 
@@ -50,8 +54,16 @@ fn paper_cross_check_figures() {
     // (given to four figures).
     let d = Design::new(&Params::paper_v()).unwrap();
     let w = SteadyState::new(&d);
-    assert!((w.beam_mean_rise() - 260.4).abs() < 0.05, "{}", w.beam_mean_rise());
-    assert!((w.shuttle_mid_rise() - 392.8).abs() < 0.05, "{}", w.shuttle_mid_rise());
+    assert!(
+        (w.beam_mean_rise() - 260.4).abs() < 0.05,
+        "{}",
+        w.beam_mean_rise()
+    );
+    assert!(
+        (w.shuttle_mid_rise() - 392.8).abs() < 0.05,
+        "{}",
+        w.shuttle_mid_rise()
+    );
 }
 
 #[test]
@@ -67,11 +79,17 @@ fn steady_state_solves_the_ode_in_air() {
         let check = |x: f64, q: f64| {
             let d2 = (w.rise(x + h) - 2.0 * w.rise(x) + w.rise(x - h)) / (h * h);
             let res = d2 - r2 * w.rise(x) + q / k;
-            assert!(res.abs() < 1e-6 * (d.q_beam / k), "{name} x = {x}: residual {res}");
+            assert!(
+                res.abs() < 1e-6 * (d.q_beam / k),
+                "{name} x = {x}: residual {res}"
+            );
         };
         for i in 1..20 {
             check(d.beam_length * i as f64 / 20.0, d.q_beam);
-            check(d.beam_length + d.shuttle_length * i as f64 / 20.0, d.q_shuttle);
+            check(
+                d.beam_length + d.shuttle_length * i as f64 / 20.0,
+                d.q_shuttle,
+            );
         }
     }
 }
@@ -85,10 +103,13 @@ fn interface_conditions_hold() {
         let x = d.beam_length;
         let h = 1e-5 * d.beam_length;
         let left = (3.0 * w.rise(x) - 4.0 * w.rise(x - h) + w.rise(x - 2.0 * h)) / (2.0 * h);
-        let right =
-            (-3.0 * w.rise(x) + 4.0 * w.rise(x + h) - w.rise(x + 2.0 * h)) / (2.0 * h);
+        let right = (-3.0 * w.rise(x) + 4.0 * w.rise(x + h) - w.rise(x + 2.0 * h)) / (2.0 * h);
         assert_relative_eq!(left, d.area_ratio * right, max_relative = 1e-6);
-        assert_relative_eq!(w.beam_rise(x), w.shuttle_rise(-0.5 * d.shuttle_length), max_relative = 1e-14);
+        assert_relative_eq!(
+            w.beam_rise(x),
+            w.shuttle_rise(-0.5 * d.shuttle_length),
+            max_relative = 1e-14
+        );
         let _ = name;
     }
 }
@@ -106,7 +127,10 @@ fn energy_balance_at_steady_state() {
                 + d.shuttle_area * d.shuttle_length * w.shuttle_mean_rise());
         assert_relative_eq!(anchors + substrate, d.power, max_relative = 1e-12);
         if d.loss_coefficient > 0.0 {
-            assert!(substrate > 0.1 * d.power, "{name}: air case must lose heat to the substrate");
+            assert!(
+                substrate > 0.1 * d.power,
+                "{name}: air case must lose heat to the substrate"
+            );
         }
     }
 }
@@ -140,7 +164,8 @@ fn uniform_wire_limit_when_the_shuttle_vanishes() {
     // length 1e-9·Lb changes the mean by O(Ls/Lb).
     let d = design_with(&["geometry.shuttle_length=1.76e-13"]);
     let p = &d.params;
-    let scale = p.drive.voltage.powi(2) / (p.material.resistivity * p.material.thermal_conductivity);
+    let scale =
+        p.drive.voltage.powi(2) / (p.material.resistivity * p.material.thermal_conductivity);
     let w = SteadyState::new(&d);
     assert_relative_eq!(w.beam_mean_rise(), scale / 12.0, max_relative = 1e-8);
     assert_relative_eq!(w.shuttle_mid_rise(), scale / 8.0, max_relative = 1e-8);
@@ -170,7 +195,10 @@ fn isothermal_shuttle_when_h_is_large() {
         let d = design_with(&[&format!("geometry.shuttle_width={h1}")]);
         let w = SteadyState::new(&d);
         let a = 0.5 * d.shuttle_length;
-        (d.area_ratio, (w.shuttle_rise(0.0) - w.shuttle_rise(a)) / w.shuttle_rise(0.0))
+        (
+            d.area_ratio,
+            (w.shuttle_rise(0.0) - w.shuttle_rise(a)) / w.shuttle_rise(0.0),
+        )
     };
     let (h_a, s_a) = spread(60e-6);
     let (h_b, s_b) = spread(600e-6);
@@ -195,7 +223,8 @@ fn small_r_departs_from_vacuum_as_r_squared() {
     let (r1, r2) = (2.0, 1.0);
     assert!(r1 * vac.total_length < 1e-3);
     let (w1, w2) = (at(r1), at(r2));
-    let probes: Vec<Box<dyn Fn(&SteadyState) -> f64>> = vec![
+    type Probe<'a> = Box<dyn Fn(&SteadyState) -> f64 + 'a>;
+    let probes: Vec<Probe> = vec![
         Box::new(|w| w.beam_rise(0.3 * vac.beam_length)),
         Box::new(|w| w.shuttle_rise(0.1 * vac.shuttle_length)),
         Box::new(|w| w.shuttle_mid_rise()),

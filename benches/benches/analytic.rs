@@ -1,0 +1,47 @@
+//! Speed of the closed-form model: the summary of one design (eigenvalues,
+//! coefficients, steady state, rise time) and simulated curves of 10³ and 10⁵ points
+//! (every output column, mechanics included).
+//!
+//! Targets: summary under 100 µs; a 10⁵-point curve under 50 ms.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use etact_actuator::{Design, Mechanics, Medium, Params, Shape, Trajectory, uniform_times};
+use etact_analytic::AnalyticModel;
+
+fn summary(c: &mut Criterion) {
+    let mut g = c.benchmark_group("analytic_summary");
+    for (shape, medium) in [(Shape::V, Medium::Vacuum), (Shape::Z, Medium::Air)] {
+        let design = Design::new(&Params::paper_case(shape, medium)).unwrap();
+        g.bench_function(format!("{shape:?}_{medium:?}"), |b| {
+            b.iter(|| {
+                let mut m = AnalyticModel::new(black_box(&design)).unwrap();
+                black_box(m.summary(10))
+            })
+        });
+    }
+    g.finish();
+}
+
+fn curve(c: &mut Criterion) {
+    let mut g = c.benchmark_group("analytic_curve");
+    g.sample_size(20);
+    let design = Design::new(&Params::paper_v()).unwrap();
+    let d = &design.params.drive;
+    let mech = Mechanics::closed_form(&design);
+    for n in [1_000usize, 100_000] {
+        let times = uniform_times(d.heating_time + d.cooling_time, n);
+        g.bench_function(format!("simulate_{n}_points"), |b| {
+            b.iter(|| {
+                let mut m = AnalyticModel::new(&design).unwrap();
+                let s = m.samples(black_box(&times)).unwrap();
+                black_box(Trajectory::from_samples(&s, &mech))
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, summary, curve);
+criterion_main!(benches);

@@ -1,0 +1,152 @@
+//! Parameter files and input validation.
+
+use approx::assert_relative_eq;
+use etact_actuator::{
+    Design, Medium, PAPER_TABLE2_V_JSON, PAPER_TABLE2_Z_JSON, ParamError, Params, Shape,
+    ShapeFactorModel,
+};
+
+#[test]
+fn embedded_defaults_equal_the_data_files() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/");
+    let v = std::fs::read_to_string(format!("{dir}paper-table2-v.json")).unwrap();
+    let z = std::fs::read_to_string(format!("{dir}paper-table2-z.json")).unwrap();
+    assert_eq!(v, PAPER_TABLE2_V_JSON);
+    assert_eq!(z, PAPER_TABLE2_Z_JSON);
+    assert_eq!(Params::from_json_str(&v).unwrap(), Params::paper_v());
+}
+
+#[test]
+fn table2_derived_quantities() {
+    let d = Design::new(&Params::paper_v()).unwrap();
+    // H = h1/(m·h0) = 60/(2·2).
+    assert_relative_eq!(d.area_ratio, 15.0, max_relative = 1e-15);
+    // V: Lb = √(L0² + L2²) with tan θ = L2/L0.
+    assert_relative_eq!(d.beam_length, (176e-6f64).hypot(4e-6), max_relative = 1e-15);
+    let z = Design::new(&Params::paper_z()).unwrap();
+    assert_relative_eq!(z.beam_length, 180e-6, max_relative = 1e-15);
+    assert_relative_eq!(z.segments[0].length(), 88e-6, max_relative = 1e-12);
+    assert_relative_eq!(z.segments[1].length(), 4e-6, max_relative = 1e-12);
+    assert_relative_eq!(z.segments[2].length(), 88e-6, max_relative = 1e-12);
+    // Joule heating: q_s·As·Ls + 2·q_b·m·Ab·Lb = U²/R (PAPER-NOTES).
+    for d in [&d, &z] {
+        let total = d.q_shuttle * d.shuttle_area * d.shuttle_length
+            + 2.0 * d.q_beam * d.beam_pairs() * d.beam_area * d.beam_length;
+        assert_relative_eq!(total, d.power, max_relative = 1e-13);
+        assert_relative_eq!(
+            d.potential(d.total_length),
+            d.params.drive.voltage,
+            max_relative = 1e-13
+        );
+    }
+}
+
+#[test]
+fn shape_factors() {
+    let mut p = Params::paper_case(Shape::V, Medium::Air);
+    let d = Design::new(&p).unwrap();
+    // Paper: S0·b·ha/(h0(b + ha)) + 1 with b = 10, ha = 2, h0 = 2 µm.
+    assert_relative_eq!(
+        d.shape_factor,
+        161.0 / 180.0 * 20.0 / 24.0 + 1.0,
+        max_relative = 1e-14
+    );
+    assert_relative_eq!(
+        d.loss_coefficient,
+        0.0257 * d.shape_factor / (10e-6 * 2e-6),
+        max_relative = 1e-14
+    );
+    p.environment.shape_factor = ShapeFactorModel::LinChiao;
+    let d = Design::new(&p).unwrap();
+    // Lin & Chiao: (b/h0)(2ha/b + 1) + 1 = 5·1.4 + 1.
+    assert_relative_eq!(d.shape_factor, 8.0, max_relative = 1e-14);
+    let vac = Design::new(&Params::paper_v()).unwrap();
+    assert_eq!(vac.loss_coefficient, 0.0);
+}
+
+fn err(overrides: &[&str]) -> String {
+    Params::from_json_str_with(PAPER_TABLE2_V_JSON, overrides)
+        .unwrap_err()
+        .to_string()
+}
+
+#[test]
+fn bad_values_name_field_value_and_range() {
+    let e = err(&["geometry.beam_width=-2e-6"]);
+    assert!(
+        e.contains("geometry.beam_width") && e.contains("-2e-6") && e.contains("(0, 1] m"),
+        "{e}"
+    );
+    let e = err(&["geometry.beam_pairs=0"]);
+    assert!(
+        e.contains("geometry.beam_pairs") && e.contains("≥ 1"),
+        "{e}"
+    );
+    let e = err(&["geometry.offset=2e-4"]);
+    assert!(
+        e.contains("geometry.offset") && e.contains("half_span"),
+        "{e}"
+    );
+    let e = err(&["drive.voltage=0"]);
+    assert!(e.contains("drive.voltage"), "{e}");
+    let e = err(&["environment.ambient_temperature=-3"]);
+    assert!(e.contains("ambient_temperature") && e.contains("K"), "{e}");
+    let e = err(&["geometry.shape=\"Z\""]);
+    assert!(
+        e.contains("z_shuttle_segment") && e.contains("missing"),
+        "{e}"
+    );
+    let e = err(&["geometry.shape=\"Z\"", "geometry.z_shuttle_segment=2e-4"]);
+    assert!(
+        e.contains("z_shuttle_segment") && e.contains("half_span"),
+        "{e}"
+    );
+}
+
+#[test]
+fn valid_overrides_apply() {
+    let p = Params::from_json_str_with(
+        PAPER_TABLE2_V_JSON,
+        &[
+            "geometry.beam_width=4e-6",
+            "environment.medium=air",
+            "drive.load_force=1e-5",
+        ],
+    )
+    .unwrap();
+    assert_eq!(p.geometry.beam_width, 4e-6);
+    assert_eq!(p.environment.medium, Medium::Air);
+    assert_eq!(p.drive.load_force, 1e-5);
+}
+
+#[test]
+fn schema_errors() {
+    let e = err(&["geometry.beam_widht=4e-6"]);
+    assert!(
+        e.contains("beam_widht") && e.contains("unknown field"),
+        "{e}"
+    );
+    let e = err(&["nosuch.key=1"]);
+    assert!(e.contains("nosuch"), "{e}");
+    let e = err(&["geometry.beam_width=\"wide\""]);
+    assert!(
+        e.contains("geometry.beam_width") && e.contains("invalid type"),
+        "{e}"
+    );
+    let e = err(&["environment.medium=water"]);
+    assert!(
+        e.contains("environment.medium") && e.contains("unknown variant"),
+        "{e}"
+    );
+    let e = err(&["no-equals-sign"]);
+    assert!(e.contains("KEY=VALUE"), "{e}");
+    let e = Params::from_json_str("{\n  \"geometry\": {\n    \"shape\": \"V\",,\n").unwrap_err();
+    match e {
+        ParamError::Syntax { line, column, .. } => assert_eq!((line, column), (3, 18)),
+        other => panic!("{other}"),
+    }
+    let e = Params::from_json_str("{\"geometry\": {}}")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("missing field"), "{e}");
+}

@@ -1,0 +1,7 @@
+//! Tests of the physical description: parameter files, validation, derived quantities
+//! and the closed-form mechanics.
+
+mod actuator {
+    mod mechanics;
+    mod params;
+}

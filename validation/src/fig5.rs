@@ -1,0 +1,302 @@
+//! Fig. 5: analytical model against the finite-volume solution (CVODE), shuttle-centre
+//! temperature and shuttle displacement, V and Z, vacuum and air, heating then cooling.
+
+use std::time::Instant;
+
+use etact_actuator::{Mechanics, Medium, Params, Shape, Trajectory, uniform_times};
+use etact_fv::{FvOptions, FvSolver};
+
+use crate::cases::{self, medium_name, shape_name};
+use crate::doc::{Block, Document};
+use crate::error::ValidationError;
+use crate::output::{Csv, OutDir};
+use crate::plot::{BLUE, Chart, Legend, RED, Series, Stroke};
+use crate::{Criterion, Resolution};
+
+/// Largest allowed |analytical − FV| of the shuttle-centre rise over the cycle [K].
+pub(crate) const TEMPERATURE_LIMIT_K: f64 = 0.05;
+/// Largest allowed |analytical − FV| of the displacement, relative to the steady
+/// displacement.
+pub(crate) const DISPLACEMENT_LIMIT_REL: f64 = 1e-3;
+
+/// Maximum and root-mean-square of a difference over the samples.
+#[derive(Debug, Clone, Copy)]
+struct Diff {
+    max: f64,
+    rms: f64,
+}
+
+fn diff(a: &[f64], b: &[f64]) -> Diff {
+    let n = a.len().max(1) as f64;
+    let (max, sq) = a.iter().zip(b).fold((0.0_f64, 0.0), |(m, s), (x, y)| {
+        let d = (x - y).abs();
+        (m.max(d), s + d * d)
+    });
+    Diff {
+        max,
+        rms: (sq / n).sqrt(),
+    }
+}
+
+struct CaseRun {
+    medium: Medium,
+    analytic: Trajectory,
+    fv: Trajectory,
+    steady_displacement: f64,
+    steady_centre: f64,
+    fv_ms: f64,
+    steps: u64,
+    cells: usize,
+}
+
+fn run_case(shape: Shape, medium: Medium, samples: usize) -> Result<CaseRun, ValidationError> {
+    let case = format!(
+        "Fig. 5, {} shape, {}",
+        shape_name(shape),
+        medium_name(medium)
+    );
+    let params = Params::paper_case(shape, medium);
+    let design = cases::design(&case, &params)?;
+    let t_end = params.drive.heating_time + params.drive.cooling_time;
+    let times = uniform_times(t_end, samples);
+    let mechanics = Mechanics::closed_form(&design);
+    let mut model = cases::model(&case, &params)?;
+    let a = model
+        .samples(&times)
+        .map_err(|source| ValidationError::Analytic {
+            case: case.clone(),
+            source,
+        })?;
+    let fv_err = |source| ValidationError::Fv {
+        case: case.clone(),
+        source,
+    };
+    let options = FvOptions::default();
+    let start = Instant::now();
+    let solver = FvSolver::new(&design, &options).map_err(fv_err)?;
+    let (f, stats) = solver.solve_cvode(&times).map_err(fv_err)?;
+    let fv_ms = start.elapsed().as_secs_f64() * 1e3;
+    let steady_displacement = mechanics.displacement(&model.steady_segment_rise());
+    Ok(CaseRun {
+        medium,
+        analytic: Trajectory::from_samples(&a, &mechanics),
+        fv: Trajectory::from_samples(&f, &mechanics),
+        steady_displacement,
+        steady_centre: model.steady().shuttle_mid_rise(),
+        fv_ms,
+        steps: stats.steps,
+        cells: options.cells_per_beam,
+    })
+}
+
+/// Computes the four panels, writes their SVG and CSV files, adds the section to the
+/// document and returns the pass criteria.
+pub(crate) fn build(
+    resolution: Resolution,
+    out: &mut OutDir,
+    doc: &mut Document,
+) -> Result<Vec<Criterion>, ValidationError> {
+    let samples = match resolution {
+        Resolution::Full => 1601,
+        Resolution::Reduced => 161,
+    };
+    doc.heading(1, "Fig. 5 — analytical model against finite volumes");
+    doc.para(format!(
+        "The paper's Table 2–4 actuators (V: Lb = √(L0² + L2²) ≈ 176.05 µm; Z: Lb = L0 + L2 = 180 µm) \
+         driven by U = 5 V for 8 ms, then cooled for 8 ms, in vacuum and in air. Dashed: the \
+         closed-form Fourier series (eigenvalues from the factored eq. (19), coefficients as the \
+         H-weighted projection of eq. (24), cooling as step(t) − step(t − t_h)). Solid: the \
+         independent cell-centred finite-volume solution integrated by CVODE (BDF, rtol = 1e-6, \
+         atol = 1e-6 K) on the default grid of {} cells per beam. Displacement from the shared \
+         closed-form mechanics (eqs. 42–49 as corrected) applied to each solver's segment-mean \
+         rises. Differences are taken over all {samples} equally spaced samples of the 16 ms cycle.",
+        FvOptions::default().cells_per_beam
+    ));
+    let mut criteria = Vec::new();
+    let panels = [
+        ("a", Shape::V, true),
+        ("b", Shape::Z, true),
+        ("c", Shape::V, false),
+        ("d", Shape::Z, false),
+    ];
+    let mut runs = Vec::new();
+    for shape in [Shape::V, Shape::Z] {
+        let mut per_shape = Vec::new();
+        for medium in [Medium::Vacuum, Medium::Air] {
+            per_shape.push(run_case(shape, medium, samples)?);
+        }
+        runs.push((shape, per_shape));
+    }
+    for (letter, shape, temperature) in panels {
+        let (_, case_runs) = runs
+            .iter()
+            .find(|(s, _)| *s == shape)
+            .expect("both shapes run");
+        let name = format!("fig5{letter}");
+        let what = if temperature {
+            "shuttle-centre temperature rise"
+        } else {
+            "shuttle displacement"
+        };
+        let title = format!("Fig. 5{letter}: {what}, {} shape", shape_name(shape));
+        let mut series = Vec::new();
+        let time_s = case_runs[0].analytic.time_s.clone();
+        let mut csv = Csv::default().column("time_s", time_s.clone());
+        let mut rows = Vec::new();
+        for run in case_runs {
+            let m = medium_name(run.medium);
+            let color = if run.medium == Medium::Vacuum {
+                BLUE
+            } else {
+                RED
+            };
+            let (a, f, scale) = if temperature {
+                (
+                    &run.analytic.shuttle_mid_rise_k,
+                    &run.fv.shuttle_mid_rise_k,
+                    1.0,
+                )
+            } else {
+                (&run.analytic.displacement_m, &run.fv.displacement_m, 1e6)
+            };
+            let pts = |v: &[f64]| -> Vec<(f64, f64)> {
+                time_s
+                    .iter()
+                    .zip(v)
+                    .map(|(t, y)| (t * 1e3, y * scale))
+                    .collect()
+            };
+            series.push(Series::new(
+                format!("{m}, analytical"),
+                pts(a),
+                color,
+                Stroke::Dashed,
+            ));
+            series.push(Series::new(
+                format!("{m}, FV (CVODE)"),
+                pts(f),
+                color,
+                Stroke::Solid,
+            ));
+            let unit = if temperature {
+                "rise_K"
+            } else {
+                "displacement_m"
+            };
+            csv = csv
+                .column(&format!("{m}_analytic_{unit}"), a.clone())
+                .column(&format!("{m}_fv_{unit}"), f.clone());
+            let d = diff(a, f);
+            let case = format!("{} shape, {m}", shape_name(shape));
+            if temperature {
+                let passed = d.max < TEMPERATURE_LIMIT_K;
+                rows.push(vec![
+                    m.to_string(),
+                    format!("{:.2}", run.steady_centre),
+                    format!("{:.2e}", d.max),
+                    format!("{:.2e}", d.rms),
+                    format!("{} / {} ms", run.steps, fmt_ms(run.fv_ms)),
+                    verdict(passed),
+                ]);
+                criteria.push(Criterion {
+                    name: format!(
+                        "Fig. 5{letter}, {case}: max |ΔT_analytic − ΔT_FV| at the shuttle centre"
+                    ),
+                    measured: d.max,
+                    limit: TEMPERATURE_LIMIT_K,
+                    unit: "K".into(),
+                    passed,
+                });
+            } else {
+                let rel = d.max / run.steady_displacement.abs();
+                let passed = rel < DISPLACEMENT_LIMIT_REL;
+                rows.push(vec![
+                    m.to_string(),
+                    format!("{:.4}", run.steady_displacement * 1e6),
+                    format!("{:.2e} ({:.2e} %)", d.max * 1e6, rel * 100.0),
+                    format!("{:.2e}", d.rms * 1e6),
+                    format!("{} cells/beam", run.cells),
+                    verdict(passed),
+                ]);
+                criteria.push(Criterion {
+                    name: format!("Fig. 5{letter}, {case}: max |y_analytic − y_FV| / y_steady"),
+                    measured: rel,
+                    limit: DISPLACEMENT_LIMIT_REL,
+                    unit: "".into(),
+                    passed,
+                });
+            }
+        }
+        let chart = Chart {
+            file: format!("{name}.svg"),
+            title,
+            x_label: "time t [ms] (heating 0–8 ms, cooling 8–16 ms)".into(),
+            y_label: if temperature {
+                "shuttle-centre rise ΔT [K]".into()
+            } else {
+                "shuttle displacement y [µm]".into()
+            },
+            series,
+            legend: Legend::UpperRight,
+        };
+        let svg = chart.render(720, 440)?;
+        out.write(&format!("{name}.svg"), svg.as_bytes())?;
+        out.write(&format!("{name}.csv"), csv.render().as_bytes())?;
+        doc.push(Block::Figure {
+            svg_file: format!("{name}.svg"),
+            csv_file: format!("{name}.csv"),
+            svg,
+            caption: format!(
+                "Fig. 5{letter}. {what} of the {} actuator; dashed analytical, solid FV (CVODE).",
+                shape_name(shape)
+            ),
+        });
+        if temperature {
+            doc.table(
+                &[
+                    "medium",
+                    "steady rise [K]",
+                    "max |diff| [K]",
+                    "RMS diff [K]",
+                    "CVODE steps / FV time",
+                    "max < 0.05 K",
+                ],
+                rows,
+            );
+        } else {
+            doc.table(
+                &[
+                    "medium",
+                    "steady y [µm]",
+                    "max |diff| [µm] (of steady)",
+                    "RMS diff [µm]",
+                    "grid",
+                    "max < 0.1 %",
+                ],
+                rows,
+            );
+        }
+    }
+    doc.para(
+        "Where they differ from the paper: the paper compares with a 3-D ANSYS model and shows \
+         visible differences in air, which it blames on the empirical shape factor. Here both \
+         solutions share the same 1-D physics (one ε applied to beams and shuttle, the paper's \
+         printed shape factor S_F = S0·b·ha/(h0(b + ha)) + 1 with S0 = 161/180), so they must agree \
+         to discretisation accuracy; what remains is the FV spatial error (second order in the cell \
+         size) and CVODE's time error. The agreement therefore validates the series solution, not \
+         the 1-D physics against 3-D reality. The paper's printed coefficient D (eq. 31) divides by \
+         sin(λLb), which vanishes at real eigenvalues of the Z beam (Lb = 3Ls: every λ = jπ/Ls is an \
+         eigenvalue, modes 7, 21, 35, …); evaluated as printed it is 0/0 there. The series used here \
+         projects the initial condition onto eigenfunctions normalised without that division, which \
+         is why panel (b) agrees as well as panel (a).",
+    );
+    Ok(criteria)
+}
+
+pub(crate) fn verdict(passed: bool) -> String {
+    if passed { "pass" } else { "FAIL" }.to_string()
+}
+
+fn fmt_ms(ms: f64) -> String {
+    format!("{ms:.0}")
+}

@@ -1,0 +1,119 @@
+//! The whole Fig. 5 cycle (8 ms heating + 8 ms cooling, 1001 output times) with the
+//! finite-volume solver at 180 cells per beam, rtol 1e-6: CVODE on the half grid (the
+//! default, symmetry face at the shuttle centre) and on the full grid, and the exact
+//! semi-discrete path (with and without its one-off eigendecomposition). Before each
+//! group it prints CVODE's counters and the largest error of the outputs against the
+//! exact semi-discrete solution, so accuracy sits beside the time.
+//!
+//! `cargo bench -p etact-benches --bench fv_cycle`; `-- --quick` for a short run.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use etact_actuator::{Design, Medium, Params, ThermalSample, uniform_times};
+use etact_fv::{FvOptions, FvSolver};
+
+const CELLS: usize = 180;
+const RTOL: f64 = 1e-6;
+
+fn cases() -> Vec<(String, Design)> {
+    let mut out = Vec::new();
+    for (name, p) in [("Z", Params::paper_z()), ("V", Params::paper_v())] {
+        for medium in [Medium::Vacuum, Medium::Air] {
+            let mut p = p.clone();
+            p.environment.medium = medium;
+            let d = Design::new(&p).expect("paper design");
+            out.push((format!("{name}-{medium:?}").to_lowercase(), d));
+        }
+    }
+    out
+}
+
+fn worst(a: &[ThermalSample], b: &[ThermalSample]) -> (f64, f64) {
+    a.iter().zip(b).fold((0.0_f64, 0.0_f64), |(m, s), (x, y)| {
+        (
+            m.max((x.beam_mean_rise - y.beam_mean_rise).abs()),
+            s.max((x.shuttle_mid_rise - y.shuttle_mid_rise).abs()),
+        )
+    })
+}
+
+fn fv_cycle(c: &mut Criterion) {
+    let times = uniform_times(16e-3, 1001);
+    for (name, design) in cases() {
+        let mut group = c.benchmark_group(format!("fv_cycle/{name}"));
+        let reference = FvSolver::new(
+            &design,
+            &FvOptions {
+                cells_per_beam: CELLS,
+                ..FvOptions::default()
+            },
+        )
+        .expect("solver")
+        .solve_exact(&times)
+        .expect("exact");
+        for atol in [1e-6, 1e-5] {
+            for symmetry in [true, false] {
+                let options = FvOptions {
+                    cells_per_beam: CELLS,
+                    rtol: RTOL,
+                    atol,
+                    symmetry,
+                    ..FvOptions::default()
+                };
+                let solver = FvSolver::new(&design, &options).expect("solver");
+                let (samples, stats) = solver.solve_cvode(&times).expect("cvode");
+                let (mean_err, mid_err) = worst(&samples, &reference);
+                let label = format!(
+                    "cvode/{}-{}unknowns/atol{atol:e}",
+                    if symmetry { "half" } else { "full" },
+                    solver.unknowns()
+                );
+                println!(
+                    "{name} {label}: steps {} rhs {} jac {} err-test fails {} newton {} setups {}; \
+                     max |error| vs exact semi-discrete: beam mean {mean_err:.2e} K, shuttle centre {mid_err:.2e} K",
+                    stats.steps,
+                    stats.rhs_evals,
+                    stats.jac_evals,
+                    stats.error_test_failures,
+                    stats.nonlinear_iterations,
+                    stats.linear_setups,
+                );
+                group.bench_function(label, |b| {
+                    b.iter(|| black_box(solver.solve_cvode(black_box(&times)).expect("cvode")))
+                });
+            }
+        }
+        let options = FvOptions {
+            cells_per_beam: CELLS,
+            ..FvOptions::default()
+        };
+        let warm = FvSolver::new(&design, &options).expect("solver");
+        let _ = warm.solve_exact(&times).expect("exact");
+        println!(
+            "{name} exact: {} unknowns (symmetric modes only)",
+            warm.unknowns()
+        );
+        group.bench_function("exact/outputs-only", |b| {
+            b.iter(|| black_box(warm.solve_exact(black_box(&times)).expect("exact")))
+        });
+        group.bench_function("exact/with-eigensolve", |b| {
+            b.iter(|| {
+                let s = FvSolver::new(&design, &options).expect("solver");
+                black_box(s.solve_exact(black_box(&times)).expect("exact"))
+            })
+        });
+        group.finish();
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .sample_size(20)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    targets = fv_cycle
+}
+criterion_main!(benches);

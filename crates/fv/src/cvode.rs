@@ -355,7 +355,7 @@ impl Integrator {
         })
     }
 
-    /// Time CVODE has reached [s].
+    /// Time CVODE has reached \[s\].
     fn current_time(&self) -> f64 {
         let mut t = f64::NAN;
         // SAFETY: `mem` is a live CVODE memory; on failure t stays NaN.
@@ -365,7 +365,7 @@ impl Integrator {
         t
     }
 
-    /// Stops the integration exactly at `t_stop` [s].
+    /// Stops the integration exactly at `t_stop` \[s\].
     pub fn set_stop_time(&mut self, t_stop: f64) -> Result<(), FvError> {
         // SAFETY: `mem` is a live CVODE memory.
         let flag = unsafe { sun::CVodeSetStopTime(self.mem, t_stop) };
@@ -373,7 +373,7 @@ impl Integrator {
         self.check("CVodeSetStopTime", flag, t).map(|_| ())
     }
 
-    /// Advances to `tout` [s] (interpolating if CVODE stepped past it) and returns the
+    /// Advances to `tout` \[s\] (interpolating if CVODE stepped past it) and returns the
     /// time reached.
     pub fn advance(&mut self, tout: f64) -> Result<f64, FvError> {
         let mut tret = 0.0;
@@ -384,13 +384,13 @@ impl Integrator {
         Ok(tret)
     }
 
-    /// The current solution θ [K].
+    /// The current solution θ \[K\].
     pub fn state(&self) -> &[f64] {
         // SAFETY: `y` is a serial vector of length n owned by `self`.
         unsafe { std::slice::from_raw_parts(sun::N_VGetArrayPointer(self.y), self.n) }
     }
 
-    /// Restarts at `t0` [s] from the current state with the voltage factor `on`.
+    /// Restarts at `t0` \[s\] from the current state with the voltage factor `on`.
     pub fn reinit(&mut self, t0: f64, on: f64) -> Result<(), FvError> {
         let s = self.phase_stats(t0)?;
         self.done.add(&s);

@@ -19,7 +19,7 @@ pub enum FvError {
     InvalidTime {
         /// Index of the time in the list given.
         index: usize,
-        /// The time given [s].
+        /// The time given \[s\].
         value: f64,
         /// What is wrong with it.
         why: &'static str,
@@ -33,7 +33,7 @@ pub enum FvError {
         flag: i32,
         /// The symbolic name of the flag, e.g. `"CV_TOO_MUCH_WORK"`.
         name: &'static str,
-        /// Time reached by the integrator when it failed [s].
+        /// Time reached by the integrator when it failed \[s\].
         time: f64,
         /// CVODE's own message, when it gave one.
         detail: Option<String>,

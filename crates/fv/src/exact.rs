@@ -30,22 +30,22 @@ const TAIL: f64 = 1e-17;
 pub(crate) struct Modes {
     /// Number of unknowns N.
     n: usize,
-    /// Eigenvalues λ_n [1/s], ascending.
+    /// Eigenvalues λ_n \[1/s\], ascending.
     lambda: Vec<f64>,
     /// Mode shapes φ_n, column-major N×N (mode n contiguous).
     phi: Vec<f64>,
-    /// Heating amplitudes a_n = φ_nᵀs/λ_n = φ_nᵀCθ_ss [K·√(J/K)].
+    /// Heating amplitudes a_n = φ_nᵀs/λ_n = φ_nᵀCθ_ss \[K·√(J/K)\].
     a: Vec<f64>,
     /// Cooling amplitudes a_n·(1 − e^{−λ_n t_h}).
     a_cool: Vec<f64>,
-    /// Steady state θ_ss = K⁻¹s [K].
+    /// Steady state θ_ss = K⁻¹s \[K\].
     steady: Vec<f64>,
     /// ln of (N·max_n |a_n|·‖φ_n‖∞ / (TAIL·‖θ_ss‖∞)): terms with λ_n·τ above it are
     /// negligible, heating.
     cut_heat: f64,
     /// The same for cooling.
     cut_cool: f64,
-    /// Heating time t_h [s].
+    /// Heating time t_h \[s\].
     heating_time: f64,
 }
 
@@ -148,12 +148,12 @@ impl Modes {
         })
     }
 
-    /// Eigenvalues λ_n [1/s], ascending.
+    /// Eigenvalues λ_n \[1/s\], ascending.
     pub fn eigenvalues(&self) -> &[f64] {
         &self.lambda
     }
 
-    /// Number of leading modes whose term can matter at delay τ [s].
+    /// Number of leading modes whose term can matter at delay τ \[s\].
     fn active(&self, tau: f64, cut: f64) -> usize {
         if tau <= 0.0 {
             return self.n;
@@ -177,7 +177,7 @@ impl Modes {
         }
     }
 
-    /// The field θ(t) [K] at time t ≥ 0 from the start of heating.
+    /// The field θ(t) \[K\] at time t ≥ 0 from the start of heating.
     pub fn field(&self, t: f64, out: &mut [f64]) {
         if t <= self.heating_time {
             out.copy_from_slice(&self.steady);
@@ -191,7 +191,7 @@ impl Modes {
         }
     }
 
-    /// The rate θ'(t) [K/s], from the modal form (independent of the assembly of the
+    /// The rate θ'(t) \[K/s\], from the modal form (independent of the assembly of the
     /// right-hand side), summed over every mode. At t = t_h the heating side is taken.
     pub fn rate(&self, t: f64, out: &mut [f64]) {
         out.fill(0.0);

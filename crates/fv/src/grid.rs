@@ -18,9 +18,9 @@ use etact_actuator::{Design, MAX_SEGMENTS};
 /// The grid and the assembled semi-discrete system.
 #[derive(Debug, Clone)]
 pub(crate) struct System {
-    /// Beam length Lb [m].
+    /// Beam length Lb \[m\].
     pub lb: f64,
-    /// Total length L = 2Lb + Ls [m].
+    /// Total length L = 2Lb + Ls \[m\].
     pub total_length: f64,
     /// Cells per beam n_b.
     pub n_beam: usize,
@@ -28,25 +28,25 @@ pub(crate) struct System {
     pub n_shuttle: usize,
     /// Whether the unknowns cover the left half only.
     pub half: bool,
-    /// Cell widths w_i [m].
+    /// Cell widths w_i \[m\].
     pub width: Vec<f64>,
-    /// Cell centres x_i [m].
+    /// Cell centres x_i \[m\].
     pub centre: Vec<f64>,
-    /// Capacities C_i = ρCp·A_i·w_i [J/K].
+    /// Capacities C_i = ρCp·A_i·w_i \[J/K\].
     pub cap: Vec<f64>,
-    /// Face conductances G_{i+½} between cells i and i+1 [W/K] (length N − 1).
+    /// Face conductances G_{i+½} between cells i and i+1 \[W/K\] (length N − 1).
     pub face: Vec<f64>,
-    /// Conductance from the first cell to the left anchor [W/K].
+    /// Conductance from the first cell to the left anchor \[W/K\].
     pub g_left: f64,
-    /// Conductance from the last cell to the right anchor [W/K] (0 on the half grid).
+    /// Conductance from the last cell to the right anchor \[W/K\] (0 on the half grid).
     pub g_right: f64,
-    /// Substrate loss per kelvin E_i = ε0·A_i·w_i [W/K].
+    /// Substrate loss per kelvin E_i = ε0·A_i·w_i \[W/K\].
     pub loss: Vec<f64>,
-    /// Joule source while heating s_i = q_i·A_i·w_i [W].
+    /// Joule source while heating s_i = q_i·A_i·w_i \[W\].
     pub source: Vec<f64>,
-    /// Half-cell conductances either side of the left beam–shuttle interface [W/K].
+    /// Half-cell conductances either side of the left beam–shuttle interface \[W/K\].
     pub g_interface: (f64, f64),
-    /// Straight segments of the left beam, arc coordinate from the anchor [m].
+    /// Straight segments of the left beam, arc coordinate from the anchor \[m\].
     pub segments: Vec<(f64, f64)>,
 }
 
@@ -160,7 +160,7 @@ impl System {
         if self.half { 2.0 } else { 1.0 }
     }
 
-    /// Diagonal of K [W/K].
+    /// Diagonal of K \[W/K\].
     pub fn k_diag(&self) -> Vec<f64> {
         let n = self.len();
         (0..n)
@@ -180,7 +180,7 @@ impl System {
             .collect()
     }
 
-    /// Steady state θ = K⁻¹·s [K], by the Thomas algorithm (K is an M-matrix, so no
+    /// Steady state θ = K⁻¹·s \[K\], by the Thomas algorithm (K is an M-matrix, so no
     /// pivoting is needed).
     pub fn steady(&self) -> Vec<f64> {
         let n = self.len();
@@ -201,7 +201,7 @@ impl System {
     }
 
     /// Coefficients of θ' = J·θ + on·b with J = −C⁻¹K: (sub-diagonal, diagonal,
-    /// super-diagonal, b = C⁻¹s), sub[0] and sup[N − 1] unused (0).
+    /// super-diagonal, b = C⁻¹s), sub\[0\] and sup\[N − 1\] unused (0).
     pub fn rate_coefficients(&self) -> RateCoefficients {
         let n = self.len();
         let kd = self.k_diag();
@@ -229,7 +229,7 @@ impl System {
     }
 
     /// The reduced outputs of a field θ over the unknowns: (beam mean, shuttle centre,
-    /// max, segment means) [K].
+    /// max, segment means) \[K\].
     pub fn reduce(&self, theta: &[f64]) -> Reduced {
         let nb = self.n_beam;
         let beam_mean = theta[..nb]
@@ -333,7 +333,7 @@ impl System {
         refined.max(mid).max(best)
     }
 
-    /// Mean rise over the arc interval [a, b] of the left beam: the integral of the
+    /// Mean rise over the arc interval \[a, b\] of the left beam: the integral of the
     /// piecewise-linear reconstruction θ_i + σ_i(x − x_i) in each cell, whose slopes σ_i
     /// are central differences of the node values (anchor and interface included). Over
     /// whole cells it is the cell sum Σθ_i·w_i; in a cut cell it is second order.
@@ -381,13 +381,13 @@ impl System {
 /// θ' = J·θ + on·b with J = −C⁻¹K tridiagonal.
 #[derive(Debug, Clone)]
 pub(crate) struct RateCoefficients {
-    /// J_{i,i−1} [1/s].
+    /// J_{i,i−1} \[1/s\].
     pub sub: Vec<f64>,
-    /// J_{i,i} [1/s].
+    /// J_{i,i} \[1/s\].
     pub diag: Vec<f64>,
-    /// J_{i,i+1} [1/s].
+    /// J_{i,i+1} \[1/s\].
     pub sup: Vec<f64>,
-    /// b_i = s_i/C_i [K/s].
+    /// b_i = s_i/C_i \[K/s\].
     pub src: Vec<f64>,
 }
 

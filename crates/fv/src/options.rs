@@ -25,18 +25,18 @@ pub struct FvOptions {
     /// nearest to Ls/(Lb/n_b), at least 2, so that its centre is a cell face.
     pub cells_per_beam: usize,
     /// Geometric grading of the beam cells: ratio of the width of the cell at the
-    /// shuttle to that of the cell at the anchor, in [1, 100] (1 = uniform). Cells are
+    /// shuttle to that of the cell at the anchor, in \[1, 100\] (1 = uniform). Cells are
     /// finest at the anchors.
     pub grading: f64,
-    /// Relative tolerance of CVODE, in [1e-14, 1e-1].
+    /// Relative tolerance of CVODE, in \[1e-14, 1e-1\].
     pub rtol: f64,
-    /// Absolute tolerance of CVODE [K], in (0, 1e3].
+    /// Absolute tolerance of CVODE \[K\], in (0, 1e3].
     pub atol: f64,
     /// Largest number of CVODE steps between two output times, ≥ 1.
     pub max_steps: usize,
     /// Largest BDF order, in 1..=5.
     pub max_order: usize,
-    /// First step of CVODE [s] after each switch of the drive; `None` lets CVODE
+    /// First step of CVODE \[s\] after each switch of the drive; `None` lets CVODE
     /// estimate it. When given, in (0, 1] s.
     pub initial_step: Option<f64>,
     /// Solve on half the actuator, with a symmetry (zero-flux) face at the shuttle centre.

@@ -30,25 +30,25 @@ pub struct SteadyState {
     pub profile: Profile,
 }
 
-/// Power balance of the whole actuator at one time [W]:
+/// Power balance of the whole actuator at one time \[W\]:
 /// `joule_power = storage_rate + anchor_flux + substrate_loss` (Σs = Σ C·θ' + G_L·θ_1 +
 /// G_R·θ_N + Σ E·θ).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EnergyBudget {
-    /// Time [s].
+    /// Time \[s\].
     pub time: f64,
-    /// Joule power Σ s_i [W] (U²/R while heating, 0 after).
+    /// Joule power Σ s_i \[W\] (U²/R while heating, 0 after).
     pub joule_power: f64,
-    /// Rate of change of the stored heat Σ C_i·θ'_i [W].
+    /// Rate of change of the stored heat Σ C_i·θ'_i \[W\].
     pub storage_rate: f64,
-    /// Heat flowing out through both anchors [W].
+    /// Heat flowing out through both anchors \[W\].
     pub anchor_flux: f64,
-    /// Heat lost to the substrate Σ ε0·A_i·w_i·θ_i [W].
+    /// Heat lost to the substrate Σ ε0·A_i·w_i·θ_i \[W\].
     pub substrate_loss: f64,
 }
 
 impl EnergyBudget {
-    /// Joule power minus the three sinks [W]: zero up to round-off.
+    /// Joule power minus the three sinks \[W\]: zero up to round-off.
     pub fn residual(&self) -> f64 {
         self.joule_power - self.storage_rate - self.anchor_flux - self.substrate_loss
     }
@@ -87,7 +87,7 @@ impl FvSolver {
         self.sys.n_shuttle
     }
 
-    /// Heating time t_h [s]: the voltage is on for 0 ≤ t ≤ t_h.
+    /// Heating time t_h \[s\]: the voltage is on for 0 ≤ t ≤ t_h.
     pub fn heating_time(&self) -> f64 {
         self.heating_time
     }
@@ -99,7 +99,7 @@ impl FvSolver {
             .map_err(Clone::clone)
     }
 
-    /// Decay rates λ_n [1/s] of the semi-discrete system, ascending (the symmetric modes
+    /// Decay rates λ_n \[1/s\] of the semi-discrete system, ascending (the symmetric modes
     /// only, with `symmetry`).
     pub fn decay_rates(&self) -> Result<Vec<f64>, FvError> {
         Ok(self.modes()?.eigenvalues().to_vec())
@@ -185,9 +185,9 @@ impl FvSolver {
         Ok(())
     }
 
-    /// The outputs at `times` [s] (from the start of heating, non-decreasing, ≥ 0),
+    /// The outputs at `times` \[s\] (from the start of heating, non-decreasing, ≥ 0),
     /// integrated by CVODE (BDF, Newton, band solver, analytic Jacobian) with the
-    /// options' rtol and atol [K], stopping exactly at the switch t_h and restarting
+    /// options' rtol and atol \[K\], stopping exactly at the switch t_h and restarting
     /// there. Also returns CVODE's counters.
     pub fn solve_cvode(&self, times: &[f64]) -> Result<(Vec<ThermalSample>, SolverStats), FvError> {
         let mut out = Vec::with_capacity(times.len());
@@ -195,14 +195,14 @@ impl FvSolver {
         Ok((out, stats))
     }
 
-    /// The fields over the whole actuator at `times` [s], integrated by CVODE.
+    /// The fields over the whole actuator at `times` \[s\], integrated by CVODE.
     pub fn profiles_cvode(&self, times: &[f64]) -> Result<(Vec<Profile>, SolverStats), FvError> {
         let mut out = Vec::with_capacity(times.len());
         let stats = self.run_cvode(times, |t, th| out.push(self.profile_of(t, th)))?;
         Ok((out, stats))
     }
 
-    /// The outputs at `times` [s] from the exact-in-time solution of the semi-discrete
+    /// The outputs at `times` \[s\] from the exact-in-time solution of the semi-discrete
     /// system (no time-integration error).
     pub fn solve_exact(&self, times: &[f64]) -> Result<Vec<ThermalSample>, FvError> {
         let mut out = Vec::with_capacity(times.len());
@@ -210,14 +210,14 @@ impl FvSolver {
         Ok(out)
     }
 
-    /// The fields over the whole actuator at `times` [s], exact in time.
+    /// The fields over the whole actuator at `times` \[s\], exact in time.
     pub fn profiles_exact(&self, times: &[f64]) -> Result<Vec<Profile>, FvError> {
         let mut out = Vec::with_capacity(times.len());
         self.run_exact(times, |t, th| out.push(self.profile_of(t, th)))?;
         Ok(out)
     }
 
-    /// The field over the whole actuator at time `t` [s], exact in time: positions are
+    /// The field over the whole actuator at time `t` \[s\], exact in time: positions are
     /// the left anchor, the cell centres and the right anchor.
     pub fn profile(&self, t: f64) -> Result<Profile, FvError> {
         Ok(self.profiles_exact(&[t])?.remove(0))
@@ -234,7 +234,7 @@ impl FvSolver {
         }
     }
 
-    /// The power balance of the exact semi-discrete solution at time `t` [s], θ' taken
+    /// The power balance of the exact semi-discrete solution at time `t` \[s\], θ' taken
     /// from the modal form.
     pub fn energy_budget(&self, t: f64) -> Result<EnergyBudget, FvError> {
         check_times(&[t])?;

@@ -204,6 +204,7 @@ pub(crate) fn build(
                     ),
                     measured: d.max,
                     limit: TEMPERATURE_LIMIT_K,
+                    limit_text: format!("< {TEMPERATURE_LIMIT_K} K"),
                     unit: "K".into(),
                     passed,
                 });
@@ -222,6 +223,7 @@ pub(crate) fn build(
                     name: format!("Fig. 5{letter}, {case}: max |y_analytic − y_FV| / y_steady"),
                     measured: rel,
                     limit: DISPLACEMENT_LIMIT_REL,
+                    limit_text: format!("< {DISPLACEMENT_LIMIT_REL:e} (0.1 % of y_steady)"),
                     unit: "".into(),
                     passed,
                 });

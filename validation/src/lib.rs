@@ -37,9 +37,12 @@ mod cases;
 mod doc;
 mod error;
 mod fig5;
+mod fig6;
 mod output;
 mod plot;
 mod report;
+mod sweeps;
+mod table5;
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -77,8 +80,10 @@ pub struct Criterion {
     pub name: String,
     /// The measured value, in `unit`.
     pub measured: f64,
-    /// The criterion holds when `measured < limit` (for counts, `measured ≤ limit`).
+    /// The limit, in `unit`.
     pub limit: f64,
+    /// The comparison with the limit as printed, e.g. `"< 0.05 K"` or `"= 0"`.
+    pub limit_text: String,
     /// Unit of `measured` and `limit` (`""` for a ratio or a count).
     pub unit: String,
     /// Whether the criterion holds.

@@ -51,12 +51,12 @@ fn main() -> ExitCode {
         Ok(outcome) => {
             for c in &outcome.criteria {
                 println!(
-                    "{:4}  {}: {:.3e} {} (limit {:.3e})",
+                    "{:4}  {}: {:.3e} {} (limit {})",
                     if c.passed { "ok" } else { "FAIL" },
                     c.name,
                     c.measured,
                     c.unit,
-                    c.limit
+                    c.limit_text
                 );
             }
             for s in &outcome.statements {

@@ -54,7 +54,6 @@ impl Series {
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Legend {
     UpperRight,
-    LowerRight,
     UpperLeft,
 }
 
@@ -169,7 +168,6 @@ impl Chart {
             }
             let position = match self.legend {
                 Legend::UpperRight => SeriesLabelPosition::UpperRight,
-                Legend::LowerRight => SeriesLabelPosition::LowerRight,
                 Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
             };
             chart

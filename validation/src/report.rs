@@ -4,28 +4,38 @@ use std::time::Instant;
 
 use crate::doc::Document;
 use crate::error::ValidationError;
-use crate::fig5;
 use crate::output::OutDir;
-use crate::{ReportOutcome, ValidationOptions};
+use crate::{Criterion, ReportOutcome, Resolution, Statement, ValidationOptions};
+use crate::{fig5, fig6, sweeps, table5};
 
 /// Writes the validation report into `options.out_dir` and evaluates its pass criteria.
 ///
 /// Refuses an existing non-empty directory unless `options.force`. Every file is
-/// written under a temporary name and renamed into place. Returns the criteria even
-/// when some fail; errors are reserved for a report that could not be produced.
+/// written under a temporary name and renamed into place; `index.html` and `report.md`
+/// come last. Returns the criteria even when some fail; an error means the report could
+/// not be produced.
 pub fn run(options: &ValidationOptions) -> Result<ReportOutcome, ValidationError> {
     let start = Instant::now();
     let mut out = OutDir::prepare(&options.out_dir, options.force)?;
     let mut body = Document::default();
     let mut criteria = Vec::new();
     criteria.extend(fig5::build(options.resolution, &mut out, &mut body)?);
-    let statements = Vec::new();
+    fig6::build(options.resolution, &mut out, &mut body)?;
+    let statements = sweeps::build(options.resolution, &mut out, &mut body)?;
+    criteria.extend(table5::build(&mut body)?);
+    differences(&mut body);
     let elapsed = start.elapsed();
     let mut doc = Document {
         title: "etact validation report".into(),
         blocks: Vec::new(),
     };
-    summary(&mut doc, &criteria, elapsed.as_secs_f64());
+    summary(
+        &mut doc,
+        &criteria,
+        &statements,
+        options.resolution,
+        elapsed.as_secs_f64(),
+    );
     doc.blocks.extend(body.blocks);
     out.write("report.md", doc.markdown().as_bytes())?;
     out.write("index.html", doc.html().as_bytes())?;
@@ -38,25 +48,104 @@ pub fn run(options: &ValidationOptions) -> Result<ReportOutcome, ValidationError
     })
 }
 
-fn summary(doc: &mut Document, criteria: &[crate::Criterion], seconds: f64) {
+fn summary(
+    doc: &mut Document,
+    criteria: &[Criterion],
+    statements: &[Statement],
+    resolution: Resolution,
+    seconds: f64,
+) {
     let passed = criteria.iter().all(|c| c.passed);
+    doc.para(format!(
+        "Reproduces the paper's Fig. 5 (analytical model against an independent finite-volume \
+         solution), Fig. 6, Figs. 9–10 and Table 5 with the etact models ({} resolution, computed in \
+         {seconds:.2} s). Every figure is an SVG file in this directory with the CSV of its curves \
+         beside it (SI units: s, K, m, N, V). Regenerate with `etact validate --out DIR` or \
+         `etact-validation --out DIR`.",
+        match resolution {
+            Resolution::Full => "full",
+            Resolution::Reduced => "reduced (test)",
+        }
+    ));
     doc.heading(1, "Pass criteria");
     doc.para(format!(
-        "Overall: {}. {} of {} criteria hold. Computed in {seconds:.1} s.",
+        "Overall: {}. {} of {} criteria hold. The criteria: on the FV solver's default grid, the \
+         largest difference between the analytical and the FV (CVODE) shuttle-centre rise over the \
+         Fig. 5 cycle is below {} K, and the largest displacement difference is below 0.1 % of the \
+         steady displacement, for each of the four cases; and every sign of Table 5 agrees with \
+         the paper.",
         if passed { "PASS" } else { "FAIL" },
         criteria.iter().filter(|c| c.passed).count(),
-        criteria.len()
+        criteria.len(),
+        fig5::TEMPERATURE_LIMIT_K,
     ));
     let rows = criteria
         .iter()
         .map(|c| {
             vec![
                 c.name.clone(),
-                format!("{:.3e} {}", c.measured, c.unit),
-                format!("< {:.3e} {}", c.limit, c.unit),
+                format!("{:.3e} {}", c.measured, c.unit)
+                    .trim_end()
+                    .to_string(),
+                c.limit_text.clone(),
                 fig5::verdict(c.passed),
             ]
         })
         .collect();
     doc.table(&["criterion", "measured", "limit", "verdict"], rows);
+    if !passed {
+        doc.para(
+            "A failed criterion is reported, not hidden: see the section of the figure or table \
+             concerned for the numbers and the physical reason.",
+        );
+    }
+    doc.heading(2, "The paper's qualitative statements (Figs. 9–10)");
+    let rows = statements
+        .iter()
+        .map(|s| {
+            vec![
+                s.claim.clone(),
+                if s.reproduced { "yes" } else { "no" }.to_string(),
+                s.detail.clone(),
+            ]
+        })
+        .collect();
+    doc.table(&["paper", "reproduced", "model"], rows);
+}
+
+fn differences(doc: &mut Document) {
+    doc.heading(1, "Where the model and the paper differ");
+    doc.list(vec![
+        "Eq. (31)'s coefficient D, read with the double-bar symbols (angle λLs) as it must be, \
+         divides by sin(λLb). For the paper's own Z beam (Lb = 180 µm = 3·Ls) every λ = jπ/Ls is an \
+         eigenvalue (symmetric modes 7, 21, 35, …) where D is 0/0; read with single bars its series \
+         is about 30 K off at t = 0. The model computes every coefficient as the H-weighted \
+         projection of the initial condition onto eigenfunctions normalised without that division \
+         (eq. 24), and the segment ratios of eqs. (27)–(28) by a transfer relation across each \
+         interface."
+            .into(),
+        "Eq. (19) factors into symmetric and antisymmetric families whose roots come in \
+         near-coincident pairs; only the symmetric modes are excited by the symmetric Joule load, \
+         and they are found per factor, bracketed between poles."
+            .into(),
+        "The shape factor. The paper prints S_F = S0·b·ha/(h0(b + ha)) + 1 (S0 ≈ 161/180); the \
+         widely used Lin & Chiao (1996) factor is S = (b/h0)(2ha/b + 1) + 1, about twice as large \
+         for Table 2. The report uses the printed one (the parameter files' default) and applies one \
+         ε to beams and shuttle, computed with the beam width h0, as the paper does."
+            .into(),
+        "The paper states that the shape factor does not affect the transient response. It does: \
+         ε = ε0/(ρCp) with ε0 = ka·S/(b·ha) enters every decay rate ε + k̂λn² of eq. (35), so in \
+         air the rise time depends on S (and the Table 5 sign of h0 in air is set by it)."
+            .into(),
+        "Eq. (36), cooling = minus heating, holds only once heating has reached the steady state; \
+         the model uses the exact step(t) − step(t − t_h), valid for any heating time."
+            .into(),
+        "Eq. (38)'s Q and T are undefined in the paper; the steady state is computed exactly \
+         (vacuum: shuttle-centre rise U²/(8kρ̂) for any geometry, beam-mean rise \
+         U²·H·Lb·(4H·Lb + 3Ls)/(12kρ̂(2H·Lb + Ls)²))."
+            .into(),
+        "The printed G2 of the Z beam (and so its stiffness and blocked force) is garbled; the \
+         stiffness here comes from Castigliano's theorem on the clamped–guided Z beam."
+            .into(),
+    ]);
 }

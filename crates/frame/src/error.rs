@@ -1,0 +1,53 @@
+//! Errors of the frame model.
+
+use thiserror::Error;
+
+/// Everything that can go wrong building or solving a frame model.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum FrameError {
+    /// An option is outside its valid range.
+    #[error("frame option `{name}` = {value} is outside the valid range {range}")]
+    InvalidOption {
+        /// Name of the option.
+        name: &'static str,
+        /// Value given.
+        value: f64,
+        /// Valid range, in words.
+        range: &'static str,
+    },
+    /// A temperature rise is not finite.
+    #[error("temperature rise {value} K of element {element} is not finite")]
+    NonFiniteRise {
+        /// Element index from the anchor.
+        element: usize,
+        /// The rise [K].
+        value: f64,
+    },
+    /// The number of per-element rises does not match the mesh.
+    #[error("expected {expected} element rises, got {got}")]
+    RiseCount {
+        /// Number of elements of the mesh.
+        expected: usize,
+        /// Number of values given.
+        got: usize,
+    },
+    /// The reduced stiffness matrix could not be factorised.
+    #[error("singular stiffness matrix in {stage}")]
+    Singular {
+        /// Which solve failed.
+        stage: &'static str,
+    },
+    /// Newton's iteration of the nonlinear solution did not converge.
+    #[error(
+        "nonlinear solution did not converge at load step {step} after {iterations} iterations (relative residual {residual:e})"
+    )]
+    NotConverged {
+        /// Load step (1-based).
+        step: usize,
+        /// Newton iterations taken.
+        iterations: usize,
+        /// Relative residual norm reached.
+        residual: f64,
+    },
+}

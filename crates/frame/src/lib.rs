@@ -1,0 +1,57 @@
+//! 2-D Euler–Bernoulli frame model of the beams of V- and Z-shaped electrothermal
+//! microactuators: an independent check of the closed-form thermomechanics (eqs. 42–49)
+//! and a way past its linear assumptions.
+//!
+//! One beam is modelled as the polyline its geometry defines (x along the span from the
+//! anchor, y along the output direction):
+//!
+//! - V: one inclined segment (0, 0) → (L0, L2);
+//! - Z: (0, 0) → (L1, 0) → (L1, L2) → (L0, L2).
+//!
+//! Each straight segment is split into two-node elements with 3 degrees of freedom per
+//! node (u, v, φ), axial stiffness EA and bending stiffness EI (A = b·h0, I = b·h0³/12),
+//! clamped at the anchor and guided at the shuttle (u = 0, φ = 0, v free). A temperature
+//! rise ΔT(s) along the arc enters as the thermal strain α·ΔT of each element. The whole
+//! actuator is 2m such beams in parallel: forces and stiffness are ×2m, the
+//! displacement is that of one beam's tip.
+//!
+//! - [`FrameModel::solve_linear`]: direct stiffness method on the undeformed geometry.
+//!   Cubic Hermite elements are exact for end loads, so it reproduces
+//!   `Mechanics::closed_form` to round-off with any number of elements, and with a
+//!   non-uniform field it equals the closed form fed the segment mean rises.
+//! - [`FrameModel::solve_nonlinear`]: co-rotational formulation (large rotations, small
+//!   strains), Newton–Raphson with load stepping, the axial force coupling to bending.
+//! - Options: the shuttle's own thermal expansion at the beams' shuttle ends
+//!   ([`FrameModel::shuttle_end_shift`]); the compressive axial force and its ratio to
+//!   the clamped–guided Euler load π²EI/Lb² are in every [`FrameResult`].
+//! - [`frame_summary`]: the numbers a report or command prints, for a design and its
+//!   steady field.
+//!
+//! ```
+//! use etact_actuator::{Design, Mechanics, Params};
+//! use etact_frame::{FrameModel, FrameOptions};
+//!
+//! let design = Design::new(&Params::paper_v())?;
+//! let frame = FrameModel::new(&design, &FrameOptions::default())?;
+//! // Uniform 100 K rise of the beams, no load.
+//! let field = frame.uniform_field(100.0, 0.0);
+//! let linear = frame.solve_linear(&field, 0.0)?;
+//! let closed = Mechanics::closed_form(&design);
+//! let y = closed.free_displacement(&[100.0]);
+//! assert!((linear.displacement - y).abs() < 1e-9 * y);
+//! assert!((linear.stiffness - closed.stiffness).abs() < 1e-9 * closed.stiffness);
+//! // The beam is compressed; the co-rotational solution departs from the linear one.
+//! assert!(linear.axial_force > 0.0);
+//! let nonlinear = frame.solve_nonlinear(&field, 0.0)?;
+//! assert!(nonlinear.displacement > 0.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod corot;
+mod error;
+mod model;
+mod summary;
+
+pub use error::FrameError;
+pub use model::{Element, ElementForces, FrameField, FrameModel, FrameOptions, FrameResult};
+pub use summary::{FrameMechanics, FrameSummary, frame_summary};

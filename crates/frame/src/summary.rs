@@ -1,0 +1,87 @@
+//! The numbers a report or command prints for a design's steady state.
+
+use serde::Serialize;
+
+use etact_actuator::Design;
+
+use crate::error::FrameError;
+use crate::model::{FrameModel, FrameOptions, FrameResult};
+
+/// Which frame solution produces the summary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FrameMechanics {
+    /// Linear direct-stiffness solution (equals the closed form in linear theory).
+    Frame,
+    /// Co-rotational, geometrically nonlinear solution.
+    Nonlinear,
+}
+
+/// Shuttle-level mechanics of a design in its steady state, from the frame model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrameSummary {
+    /// Which solution produced these numbers.
+    pub mechanics: FrameMechanics,
+    /// Shuttle displacement y under the design's load P [m].
+    pub displacement_m: f64,
+    /// Blocked force of the whole actuator F_b [N].
+    pub blocked_force_n: f64,
+    /// Output stiffness of the whole actuator K [N/m] (tangent for the nonlinear case).
+    pub stiffness_n_per_m: f64,
+    /// Largest compressive axial force in one beam [N] (compression positive).
+    pub axial_force_n: f64,
+    /// axial_force_n / (π²EI/Lb²), the clamped–guided Euler load; above 1 the beam is
+    /// past its Euler load and the linear theory is not to be trusted.
+    pub buckling_ratio: f64,
+    /// Same ratio with the shuttle blocked (y = 0).
+    pub blocked_buckling_ratio: f64,
+    /// Inward shift of each beam's shuttle end from the shuttle's expansion [m].
+    pub shuttle_end_shift_m: f64,
+}
+
+impl FrameSummary {
+    /// Condenses a frame result.
+    pub fn from_result(mechanics: FrameMechanics, r: &FrameResult) -> Self {
+        Self {
+            mechanics,
+            displacement_m: r.displacement,
+            blocked_force_n: r.blocked_force,
+            stiffness_n_per_m: r.stiffness,
+            axial_force_n: r.axial_force,
+            buckling_ratio: r.buckling_ratio,
+            blocked_buckling_ratio: r.blocked_buckling_ratio,
+            shuttle_end_shift_m: r.shuttle_end_shift,
+        }
+    }
+}
+
+/// Frame mechanics of a design for a steady field: `beam_rise(s)` is the rise [K] at arc
+/// position s [m] from the anchor (e.g. `|s| steady.beam_rise(s)` of the analytic
+/// solver), `shuttle_mean_rise` the shuttle's mean rise [K] (used with
+/// `options.shuttle_expansion`). The load is the design's `drive.load_force`.
+///
+/// ```
+/// use etact_actuator::{Design, Params};
+/// use etact_frame::{FrameMechanics, FrameOptions, frame_summary};
+///
+/// let design = Design::new(&Params::paper_z())?;
+/// let s = frame_summary(&design, |_| 200.0, 300.0, FrameMechanics::Frame, &FrameOptions::default())?;
+/// assert!(s.displacement_m > 0.0 && s.stiffness_n_per_m > 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn frame_summary(
+    design: &Design,
+    beam_rise: impl Fn(f64) -> f64,
+    shuttle_mean_rise: f64,
+    mechanics: FrameMechanics,
+    options: &FrameOptions,
+) -> Result<FrameSummary, FrameError> {
+    let model = FrameModel::new(design, options)?;
+    let field = model.field(beam_rise, shuttle_mean_rise);
+    let load = model.design_load();
+    let result = match mechanics {
+        FrameMechanics::Frame => model.solve_linear(&field, load)?,
+        FrameMechanics::Nonlinear => model.solve_nonlinear(&field, load)?,
+    };
+    Ok(FrameSummary::from_result(mechanics, &result))
+}

@@ -11,14 +11,14 @@ pub const PAPER_S0: f64 = 161.0 / 180.0;
 /// One straight segment of a beam, measured along the beam from its anchor.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BeamSegment {
-    /// Arc position of the segment's start [m] (0 at the anchor).
+    /// Arc position of the segment's start \[m\] (0 at the anchor).
     pub start: f64,
-    /// Arc position of the segment's end [m].
+    /// Arc position of the segment's end \[m\].
     pub end: f64,
 }
 
 impl BeamSegment {
-    /// Length of the segment [m].
+    /// Length of the segment \[m\].
     pub fn length(&self) -> f64 {
         self.end - self.start
     }
@@ -37,23 +37,23 @@ pub struct Design {
     /// The parameters this design was derived from.
     #[serde(skip)]
     pub params: Params,
-    /// Beam length Lb [m] along the beam (V: L0/cos θ; Z: L0 + L2).
+    /// Beam length Lb \[m\] along the beam (V: L0/cos θ; Z: L0 + L2).
     pub beam_length: f64,
-    /// Shuttle length Ls [m].
+    /// Shuttle length Ls \[m\].
     pub shuttle_length: f64,
-    /// Total length of the current path L = 2Lb + Ls [m].
+    /// Total length of the current path L = 2Lb + Ls \[m\].
     pub total_length: f64,
-    /// Cross-section of one beam Ab = b·h0 [m²].
+    /// Cross-section of one beam Ab = b·h0 \[m²\].
     pub beam_area: f64,
-    /// Cross-section of the shuttle As = b·h1 [m²].
+    /// Cross-section of the shuttle As = b·h1 \[m²\].
     pub shuttle_area: f64,
     /// Area ratio H = As/(m·Ab) = h1/(m·h0).
     pub area_ratio: f64,
-    /// Electrical resistance R = ρ̂(2Lb/(m·Ab) + Ls/As) [Ω].
+    /// Electrical resistance R = ρ̂(2Lb/(m·Ab) + Ls/As) \[Ω\].
     pub resistance: f64,
-    /// Current I = U/R [A].
+    /// Current I = U/R \[A\].
     pub current: f64,
-    /// Joule power U²/R [W].
+    /// Joule power U²/R \[W\].
     pub power: f64,
     /// Volumetric heating in the shuttle q_s = U²/(ρ̂(2Lb·H + Ls)²) [W/m³] (eq. 4).
     pub q_shuttle: f64,
@@ -71,7 +71,7 @@ pub struct Design {
     pub loss_rate: f64,
     /// Volumetric heat capacity ρ·Cp [J/(m³·K)].
     pub heat_capacity: f64,
-    /// Beam angle θ [rad] for V beams (tan θ = L2/L0); 0 for Z beams.
+    /// Beam angle θ \[rad\] for V beams (tan θ = L2/L0); 0 for Z beams.
     pub angle: f64,
     /// Straight segments of one beam, from the anchor (V: one; Z: L1, L2, L3).
     pub segments: Vec<BeamSegment>,
@@ -177,7 +177,7 @@ impl Design {
         f64::from(self.params.geometry.beam_pairs)
     }
 
-    /// Position of the shuttle centre x_c = Lb + Ls/2 [m].
+    /// Position of the shuttle centre x_c = Lb + Ls/2 \[m\].
     pub fn shuttle_centre(&self) -> f64 {
         self.beam_length + 0.5 * self.shuttle_length
     }
@@ -194,13 +194,13 @@ impl Design {
     }
 
     /// Steady-state vacuum rise as a function of the local electric potential φ
-    /// (Kohlrausch): θ = φ(U − φ)/(2kρ̂) [K], whatever the cross-sections.
+    /// (Kohlrausch): θ = φ(U − φ)/(2kρ̂) \[K\], whatever the cross-sections.
     pub fn kohlrausch_rise(&self, phi: f64) -> f64 {
         let u = self.params.drive.voltage;
         phi * (u - phi) / (2.0 * self.conductivity() * self.params.material.resistivity)
     }
 
-    /// Electric potential along the current path [V], 0 at the left anchor, U at the right.
+    /// Electric potential along the current path \[V\], 0 at the left anchor, U at the right.
     pub fn potential(&self, x: f64) -> f64 {
         let rho = self.params.material.resistivity;
         let i = self.current;

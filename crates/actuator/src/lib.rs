@@ -35,5 +35,6 @@ pub use params::{
     PAPER_TABLE2_Z_JSON, Params, Shape, ShapeFactorModel, apply_override,
 };
 pub use response::{
-    Phase, Profile, SteadySummary, Summary, ThermalSample, Trajectory, uniform_times,
+    CONSTANT_PROPERTY_RISE_LIMIT_K, Phase, Profile, SILICON_MELTING_POINT_K, SteadySummary,
+    Summary, ThermalSample, Trajectory, uniform_times, validity_warnings,
 };

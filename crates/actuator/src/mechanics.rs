@@ -21,7 +21,7 @@ pub struct Mechanics {
     pub influence: Vec<f64>,
     /// Output stiffness of the whole actuator, 2m beams in parallel [N/m].
     pub stiffness: f64,
-    /// External load P on the shuttle [N] (opposing the motion).
+    /// External load P on the shuttle \[N\] (opposing the motion).
     pub load: f64,
 }
 
@@ -118,7 +118,7 @@ impl Mechanics {
         }
     }
 
-    /// Free shuttle displacement [m] for the given mean rise of each beam segment [K].
+    /// Free shuttle displacement \[m\] for the given mean rise of each beam segment \[K\].
     pub fn free_displacement(&self, segment_rise: &[f64]) -> f64 {
         self.influence
             .iter()
@@ -127,17 +127,17 @@ impl Mechanics {
             .sum()
     }
 
-    /// Shuttle displacement under the load P (eq. 42): y = y_free − P/K [m].
+    /// Shuttle displacement under the load P (eq. 42): y = y_free − P/K \[m\].
     pub fn displacement(&self, segment_rise: &[f64]) -> f64 {
         self.free_displacement(segment_rise) - self.load / self.stiffness
     }
 
-    /// Output force at the initial position net of the load (eq. 43): F = K·y_free − P [N].
+    /// Output force at the initial position net of the load (eq. 43): F = K·y_free − P \[N\].
     pub fn force(&self, segment_rise: &[f64]) -> f64 {
         self.stiffness * self.free_displacement(segment_rise) - self.load
     }
 
-    /// Blocked force K·y_free [N] (no load).
+    /// Blocked force K·y_free \[N\] (no load).
     pub fn blocked_force(&self, segment_rise: &[f64]) -> f64 {
         self.stiffness * self.free_displacement(segment_rise)
     }

@@ -47,24 +47,24 @@ pub struct Geometry {
     pub shape: Shape,
     /// Number of beam pairs m (m beams on each side of the shuttle).
     pub beam_pairs: u32,
-    /// Structure thickness b [m] (out of plane, same for beams and shuttle).
+    /// Structure thickness b \[m\] (out of plane, same for beams and shuttle).
     pub thickness: f64,
-    /// Beam width h0 [m] (in plane, the bending direction).
+    /// Beam width h0 \[m\] (in plane, the bending direction).
     pub beam_width: f64,
-    /// Shuttle width h1 [m] (in plane, across the current path).
+    /// Shuttle width h1 \[m\] (in plane, across the current path).
     pub shuttle_width: f64,
-    /// Shuttle length Ls [m] (along the current path, between the two beam sets).
+    /// Shuttle length Ls \[m\] (along the current path, between the two beam sets).
     pub shuttle_length: f64,
-    /// Half span L0 [m]: distance from an anchor to the shuttle, across the output direction.
+    /// Half span L0 \[m\]: distance from an anchor to the shuttle, across the output direction.
     pub half_span: f64,
-    /// Offset L2 [m] along the output direction: V, rise of the inclined beam
+    /// Offset L2 \[m\] along the output direction: V, rise of the inclined beam
     /// (tan θ = L2/L0); Z, length of the step segment.
     pub offset: f64,
-    /// Z only: length L3 [m] of the segment at the shuttle (L1 = L0 − L3 at the anchor).
+    /// Z only: length L3 \[m\] of the segment at the shuttle (L1 = L0 − L3 at the anchor).
     /// Ignored for V beams.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub z_shuttle_segment: Option<f64>,
-    /// Air gap ha [m] between the structure and the substrate.
+    /// Air gap ha \[m\] between the structure and the substrate.
     pub air_gap: f64,
 }
 
@@ -80,7 +80,7 @@ pub struct Material {
     pub thermal_conductivity: f64,
     /// Electrical resistivity ρ̂ [Ω·m].
     pub resistivity: f64,
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub youngs_modulus: f64,
     /// Coefficient of thermal expansion α [1/K].
     pub expansion_coefficient: f64,
@@ -94,7 +94,7 @@ pub struct Environment {
     pub medium: Medium,
     /// Thermal conductivity of air ka [W/(m·K)] (used in air only).
     pub air_conductivity: f64,
-    /// Ambient (substrate and anchor) temperature T0 [K].
+    /// Ambient (substrate and anchor) temperature T0 \[K\].
     pub ambient_temperature: f64,
     /// Shape factor model, `"paper"` (default) or `"lin-chiao"`.
     #[serde(default)]
@@ -106,13 +106,13 @@ pub struct Environment {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Drive {
-    /// Voltage U [V] between the two anchors.
+    /// Voltage U \[V\] between the two anchors.
     pub voltage: f64,
-    /// Heating time t_h [s] (voltage on).
+    /// Heating time t_h \[s\] (voltage on).
     pub heating_time: f64,
-    /// Cooling time t_c [s] (voltage off), following the heating.
+    /// Cooling time t_c \[s\] (voltage off), following the heating.
     pub cooling_time: f64,
-    /// External load P [N] on the shuttle, opposing its motion (eqs. 42–45). Default 0.
+    /// External load P \[N\] on the shuttle, opposing its motion (eqs. 42–45). Default 0.
     #[serde(default)]
     pub load_force: f64,
 }
@@ -136,7 +136,7 @@ pub const PAPER_TABLE2_V_JSON: &str = include_str!("../../../data/paper-table2-v
 /// The paper's Table 2–4 case, Z shape, in vacuum.
 pub const PAPER_TABLE2_Z_JSON: &str = include_str!("../../../data/paper-table2-z.json");
 
-/// Largest length accepted for any dimension [m].
+/// Largest length accepted for any dimension \[m\].
 pub const MAX_LENGTH: f64 = 1.0;
 
 impl Params {

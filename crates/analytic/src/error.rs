@@ -17,7 +17,7 @@ pub enum AnalyticError {
     /// A requested time that is negative or not finite.
     #[error("time = {time:e} s is out of range: valid range is [0, ∞) s")]
     InvalidTime {
-        /// The time given [s].
+        /// The time given \[s\].
         time: f64,
     },
 }

@@ -31,7 +31,7 @@ use crate::steady::SteadyState;
 /// Settings of the series solution.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AnalyticOptions {
-    /// Absolute tolerance on every temperature output [K]: the bound on the truncated
+    /// Absolute tolerance on every temperature output \[K\]: the bound on the truncated
     /// tail of each series. Default 1e-6 K.
     pub tolerance: f64,
     /// Largest number of modes the series may use. Default 200 000.
@@ -244,7 +244,7 @@ impl AnalyticModel {
         &self.options
     }
 
-    /// Largest tail bound [K] of any output computed so far where the series was cut at
+    /// Largest tail bound \[K\] of any output computed so far where the series was cut at
     /// `max_modes` before reaching the tolerance; 0 when every output met the tolerance.
     pub fn truncation_excess(&self) -> f64 {
         self.truncation_excess
@@ -261,13 +261,13 @@ impl AnalyticModel {
         self.terms[..n].iter().map(|t| t.mode.lambda).collect()
     }
 
-    /// Time constants 1/(ε + k̂λ_n²) of the first `n` excited modes [s].
+    /// Time constants 1/(ε + k̂λ_n²) of the first `n` excited modes \[s\].
     pub fn time_constants(&mut self, n: usize) -> Vec<f64> {
         self.extend_to(n);
         self.terms[..n].iter().map(|t| 1.0 / t.mu).collect()
     }
 
-    /// Coefficients c_n of the heating step's series for the first `n` modes [K].
+    /// Coefficients c_n of the heating step's series for the first `n` modes \[K\].
     pub fn coefficients(&mut self, n: usize) -> Vec<f64> {
         self.extend_to(n);
         self.terms[..n].iter().map(|t| t.coef).collect()
@@ -411,7 +411,7 @@ impl AnalyticModel {
 
     /// The heating step's series at position x (0 ≤ x ≤ 2Lb + Ls) and delay τ ≥ 0,
     /// truncated to its first `terms` modes: `ŵ(x) + Σ_{n ≤ terms} c_n X_n(x) e^{−μ_n τ}`
-    /// [K]. At τ = 0 it must tend to the initial rise, 0, as `terms` grows.
+    /// \[K\]. At τ = 0 it must tend to the initial rise, 0, as `terms` grows.
     pub fn step_series(&mut self, x: f64, tau: f64, terms: usize) -> f64 {
         self.extend_to(terms);
         let total = self.design.total_length;
@@ -428,7 +428,7 @@ impl AnalyticModel {
         self.half_field(1.0, &w, p)
     }
 
-    /// Beam-mean rise of the heating step at delay τ [K] (no cooling).
+    /// Beam-mean rise of the heating step at delay τ \[K\] (no cooling).
     pub fn heating_beam_mean(&mut self, tau: f64) -> f64 {
         if tau <= 0.0 {
             return 0.0;
@@ -442,7 +442,7 @@ impl AnalyticModel {
                 .sum::<f64>()
     }
 
-    /// Thermal samples at the given times [s] from the start of heating (heating for
+    /// Thermal samples at the given times \[s\] from the start of heating (heating for
     /// `drive.heating_time`, then cooling).
     pub fn samples(&mut self, times: &[f64]) -> Result<Vec<ThermalSample>, AnalyticError> {
         for &t in times {
@@ -480,7 +480,7 @@ impl AnalyticModel {
         Ok(out)
     }
 
-    /// The rise along the whole actuator at time t [s], at `points` equally spaced
+    /// The rise along the whole actuator at time t \[s\], at `points` equally spaced
     /// positions from anchor to anchor.
     pub fn profile(&mut self, t: f64, points: usize) -> Result<Profile, AnalyticError> {
         if !(t.is_finite() && t >= 0.0) {
@@ -505,14 +505,14 @@ impl AnalyticModel {
         })
     }
 
-    /// Largest steady rise anywhere along the actuator [K].
+    /// Largest steady rise anywhere along the actuator \[K\].
     pub fn steady_max_rise(&self) -> f64 {
         let nodes = NodeTable::new(self);
         let mut field = Vec::new();
         nodes.max_rise(self, 1.0, &[], &mut field)
     }
 
-    /// Rise time of the beam-mean rise on heating, 10 % to 90 % of its steady value [s].
+    /// Rise time of the beam-mean rise on heating, 10 % to 90 % of its steady value \[s\].
     pub fn rise_time(&mut self) -> f64 {
         self.heating_crossing(0.9) - self.heating_crossing(0.1)
     }
@@ -579,7 +579,7 @@ impl AnalyticModel {
         }
     }
 
-    /// Mean steady rise of each beam segment [K].
+    /// Mean steady rise of each beam segment \[K\].
     pub fn steady_segment_rise(&self) -> [f64; MAX_SEGMENTS] {
         self.steady_segments
     }

@@ -27,9 +27,9 @@ use std::f64::consts::PI;
 /// Geometry of the eigenproblem: beam length, shuttle half-length, area ratio.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModeGeometry {
-    /// Beam length Lb [m].
+    /// Beam length Lb \[m\].
     pub lb: f64,
-    /// Half the shuttle length a = Ls/2 [m].
+    /// Half the shuttle length a = Ls/2 \[m\].
     pub a: f64,
     /// Area ratio H.
     pub h: f64,
@@ -146,7 +146,7 @@ pub struct Mode {
     pub lambda: f64,
     /// Shuttle amplitude β_n: X = β cos(λy) on the shuttle, y from its centre.
     pub beta: f64,
-    /// Weighted norm ∫ω X² dx over the whole actuator [m].
+    /// Weighted norm ∫ω X² dx over the whole actuator \[m\].
     pub norm: f64,
 }
 

@@ -116,25 +116,25 @@ impl SteadyState {
         }
     }
 
-    /// Rise at the beam–shuttle interfaces w_I [K].
+    /// Rise at the beam–shuttle interfaces w_I \[K\].
     pub fn interface_rise(&self) -> f64 {
         self.interface_rise
     }
 
-    /// Rise on the left beam at arc position s ∈ [0, Lb] from the anchor [K].
+    /// Rise on the left beam at arc position s ∈ \[0, Lb\] from the anchor \[K\].
     pub fn beam_rise(&self, s: f64) -> f64 {
         particular(self.qb_k, self.r, s, self.lb)
             + self.interface_rise * sinh_ratio(self.r, s.clamp(0.0, self.lb), self.lb)
     }
 
-    /// Rise on the shuttle at y ∈ [−a, a] from its centre [K].
+    /// Rise on the shuttle at y ∈ \[−a, a\] from its centre \[K\].
     pub fn shuttle_rise(&self, y: f64) -> f64 {
         let y = y.clamp(-self.a, self.a);
         particular(self.qs_k, self.r, y + self.a, self.ls)
             + self.interface_rise * cosh_ratio(self.r, y, self.a)
     }
 
-    /// Rise at position x along the whole current path, 0 ≤ x ≤ 2Lb + Ls [K].
+    /// Rise at position x along the whole current path, 0 ≤ x ≤ 2Lb + Ls \[K\].
     pub fn rise(&self, x: f64) -> f64 {
         let total = 2.0 * self.lb + self.ls;
         let x = x.clamp(0.0, total);
@@ -147,7 +147,7 @@ impl SteadyState {
         }
     }
 
-    /// Rise at the middle of the shuttle [K].
+    /// Rise at the middle of the shuttle \[K\].
     pub fn shuttle_mid_rise(&self) -> f64 {
         let z = self.r * self.a;
         let centre = if self.r == 0.0 {
@@ -158,7 +158,7 @@ impl SteadyState {
         centre + self.interface_rise * cosh_ratio(self.r, 0.0, self.a)
     }
 
-    /// Mean rise over the beam arc interval [s0, s1] ⊂ [0, Lb] [K].
+    /// Mean rise over the beam arc interval \[s0, s1\] ⊂ \[0, Lb\] \[K\].
     pub fn beam_interval_mean(&self, s0: f64, s1: f64) -> f64 {
         let s0 = s0.clamp(0.0, self.lb);
         let s1 = s1.clamp(s0, self.lb);
@@ -170,7 +170,7 @@ impl SteadyState {
         int / (s1 - s0)
     }
 
-    /// Mean rise of a beam over its whole length (ΔT_ŵ1 of eq. 38) [K].
+    /// Mean rise of a beam over its whole length (ΔT_ŵ1 of eq. 38) \[K\].
     pub fn beam_mean_rise(&self) -> f64 {
         let z = 0.5 * self.r * self.lb;
         let particular = 0.25 * self.qb_k * self.lb.powi(3) * one_minus_tanhc_over_z2(z);
@@ -178,7 +178,7 @@ impl SteadyState {
         (particular + homogeneous) / self.lb
     }
 
-    /// Mean rise over the shuttle [K].
+    /// Mean rise over the shuttle \[K\].
     pub fn shuttle_mean_rise(&self) -> f64 {
         let int = particular_integral(self.qs_k, self.r, 0.0, self.ls, self.ls)
             + self.interface_rise * 2.0 * self.a * tanhc(self.r * self.a);

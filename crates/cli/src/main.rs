@@ -10,7 +10,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use etact_actuator::{
     Design, Mechanics, PAPER_TABLE2_V_JSON, Params, Profile, Summary, ThermalSample, Trajectory,
-    uniform_times,
+    uniform_times, validity_warnings,
 };
 use etact_analytic::{AnalyticModel, AnalyticOptions};
 use etact_fv::{FvOptions, FvSolver, SolverStats};
@@ -59,7 +59,7 @@ enum Command {
         input: Input,
         #[command(flatten)]
         solver: SolverArgs,
-        /// Output times [s] from the start of heating, comma separated (overrides --samples).
+        /// Output times \[s\] from the start of heating, comma separated (overrides --samples).
         #[arg(
             long,
             value_delimiter = ',',
@@ -80,7 +80,7 @@ enum Command {
         input: Input,
         #[command(flatten)]
         solver: SolverArgs,
-        /// Time [s] from the start of heating.
+        /// Time \[s\] from the start of heating.
         #[arg(long, value_name = "T", allow_negative_numbers = true)]
         time: f64,
         /// Number of equally spaced positions (analytic solver; the FV solver reports its
@@ -109,7 +109,7 @@ struct SolverArgs {
     /// Thermal solver.
     #[arg(long, value_enum, default_value_t = Solver::Analytic)]
     solver: Solver,
-    /// Analytic: absolute tolerance of the series truncation [K].
+    /// Analytic: absolute tolerance of the series truncation \[K\].
     #[arg(
         long,
         default_value_t = AnalyticOptions::default().tolerance,
@@ -123,7 +123,7 @@ struct SolverArgs {
     /// FV: relative tolerance of CVODE.
     #[arg(long, value_name = "R", allow_negative_numbers = true)]
     rtol: Option<f64>,
-    /// FV: absolute tolerance of CVODE [K].
+    /// FV: absolute tolerance of CVODE \[K\].
     #[arg(long, value_name = "A", allow_negative_numbers = true)]
     atol: Option<f64>,
 }
@@ -278,6 +278,10 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let design = load_design(&input)?;
             let mut thermal = Thermal::new(&design, &solver)?;
             let (summary, stats) = summarise(&design, &mut thermal, modes)?;
+            let warnings = validity_warnings(&design, summary.steady.max_rise_k);
+            for w in &warnings {
+                eprintln!("etact: warning: {w}");
+            }
             if json {
                 let mut value = serde_json::to_value(&summary).map_err(solver_error)?;
                 value["solver"] = json!(match solver.solver {
@@ -287,6 +291,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 if let Some(s) = stats {
                     value["solver_stats"] = serde_json::to_value(s).map_err(solver_error)?;
                 }
+                value["warnings"] = json!(warnings);
                 writeln!(
                     out,
                     "{}",
@@ -331,6 +336,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let mut thermal = Thermal::new(&design, &solver)?;
             let (samples, stats) = thermal.samples(&times)?;
             let traj = Trajectory::from_samples(&samples, &Mechanics::closed_form(&design));
+            let peak = traj.max_rise_k.iter().copied().fold(0.0, f64::max);
+            let warnings = validity_warnings(&design, peak);
+            for w in &warnings {
+                eprintln!("etact: warning: {w}");
+            }
             match format {
                 Format::Csv => traj.write_csv(&mut out).map_err(solver_error)?,
                 Format::Json => {
@@ -338,6 +348,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     if let Some(s) = stats {
                         value["solver_stats"] = serde_json::to_value(s).map_err(solver_error)?;
                     }
+                    value["warnings"] = json!(warnings);
                     writeln!(
                         out,
                         "{}",

@@ -36,14 +36,17 @@ impl FrameModel {
         for (e, el) in self.elements.iter().enumerate() {
             let a = self.nodes[e];
             let b = self.nodes[e + 1];
-            let dx = b[0] - a[0] + u[3 * e + 3] - u[3 * e];
-            let dy = b[1] - a[1] + u[3 * e + 4] - u[3 * e + 1];
+            let (dx0, dy0) = (b[0] - a[0], b[1] - a[1]);
+            let (du, dv) = (u[3 * e + 3] - u[3 * e], u[3 * e + 4] - u[3 * e + 1]);
+            let dx = dx0 + du;
+            let dy = dy0 + dv;
             let ln = dx.hypot(dy);
             let (c, s) = (dx / ln, dy / ln);
             // Rigid rotation of the chord, α_r = β − β0, from sin and cos of the difference.
             let rot = (s * el.cos - c * el.sin).atan2(c * el.cos + s * el.sin);
             let l0 = el.length;
-            let ul = (ln * ln - l0 * l0) / (ln + l0);
+            // l_n² − L_e² from the displacement differences, free of cancellation.
+            let ul = (du * (2.0 * dx0 + du) + dv * (2.0 * dy0 + dv)) / (ln + l0);
             let t1 = u[3 * e + 2] - rot;
             let t2 = u[3 * e + 5] - rot;
             let k = self.ei / l0;
@@ -155,6 +158,13 @@ impl FrameModel {
                     u[d] -= du[i];
                 }
                 iterations += 1;
+                // Round-off floor: a Newton step below 1e-13 of the displacements ends the
+                // iteration (quadratic convergence makes the next residual negligible).
+                let u_norm = free.iter().fold(0.0_f64, |m, &d| m.max(u[d].abs()));
+                if du.amax() <= 1e-13 * u_norm {
+                    state = self.corot_state(&u, field, lambda);
+                    break;
+                }
             }
         }
         Ok((u, state, free))

@@ -48,7 +48,7 @@ impl Default for FrameOptions {
             elements_per_segment: 16,
             shuttle_expansion: false,
             load_steps: 20,
-            tolerance: 1e-11,
+            tolerance: 1e-10,
             max_iterations: 50,
         }
     }

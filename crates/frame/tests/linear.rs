@@ -1,0 +1,132 @@
+//! Linear frame against the closed form `Mechanics::closed_form`.
+
+use approx::assert_relative_eq;
+use etact_actuator::{Mechanics, Shape};
+use etact_frame::{FrameModel, FrameOptions};
+
+use crate::common::{cases, design, loaded, rel, sci, steady};
+
+fn options(n: usize) -> FrameOptions {
+    FrameOptions {
+        elements_per_segment: n,
+        ..FrameOptions::default()
+    }
+}
+
+/// Uniform rise: displacement, blocked force and stiffness equal the closed form to
+/// round-off with any number of elements (cubic elements are exact for end loads).
+#[test]
+fn uniform_rise_equals_closed_form_for_any_mesh() {
+    for (shape, medium) in cases() {
+        let d = design(shape, medium);
+        let mech = Mechanics::closed_form(&d);
+        let dt = 250.0;
+        let rises = vec![dt; d.segments.len()];
+        let y = mech.free_displacement(&rises);
+        for n in [1, 2, 4, 16, 64] {
+            let frame = FrameModel::new(&d, &options(n)).unwrap();
+            let r = frame.solve_linear(&frame.uniform_field(dt, 0.0), 0.0).unwrap();
+            let errs = [
+                rel(r.displacement, y),
+                rel(r.blocked_force, mech.blocked_force(&rises)),
+                rel(r.stiffness, mech.stiffness),
+            ];
+            println!("{shape:?} {medium:?} n = {n}: relative errors y, Fb, K = {}", sci(&errs));
+            for e in errs {
+                // Round-off of a dense solve whose condition number is ~(Lb/h0)²·(EA·Lb²/EI).
+                assert!(e < 1e-8, "{shape:?} n = {n}: {errs:?}");
+            }
+            // Blocked force is the stiffness times the free displacement.
+            assert_relative_eq!(r.blocked_force, r.stiffness * r.free_displacement, max_relative = 1e-9);
+        }
+    }
+}
+
+/// Real steady field (non-uniform, from the analytic solver): the frame with the field
+/// equals the closed form fed the segment mean rises, so eq. (42)'s use of means is exact
+/// in linear theory. With an external load P opposing the motion, y = y_free − P/K.
+#[test]
+fn steady_field_equals_closed_form_with_segment_means() {
+    for (shape, medium) in cases() {
+        let d0 = design(shape, medium);
+        let model = steady(&d0);
+        let seg = model.steady_segment_rise();
+        let seg = &seg[..d0.segments.len()];
+        let mech0 = Mechanics::closed_form(&d0);
+        // A load of half the blocked force.
+        let p = 0.5 * mech0.blocked_force(seg);
+        let d = loaded(shape, medium, p);
+        let mech = Mechanics::closed_form(&d);
+        for n in [4, 16] {
+            let frame = FrameModel::new(&d, &options(n)).unwrap();
+            let steady = model.steady();
+            let field = frame.field(|s| steady.beam_rise(s), steady.shuttle_mean_rise());
+            let r = frame.solve_linear(&field, frame.design_load()).unwrap();
+            let errs = [
+                rel(r.displacement, mech.displacement(seg)),
+                rel(r.free_displacement, mech.free_displacement(seg)),
+                rel(r.blocked_force, mech.blocked_force(seg)),
+                rel(r.stiffness, mech.stiffness),
+            ];
+            println!(
+                "{shape:?} {medium:?} n = {n}: y = {:.6e} m (P = {p:.3e} N), errors y, y_free, Fb, K = {}",
+                r.displacement,
+                sci(&errs)
+            );
+            for e in errs {
+                // Round-off of the solve plus the 5-point Gauss means of each element
+                // (exact for the quadratic vacuum field; ~1e-14 for the air field).
+                assert!(e < 1e-8, "{shape:?} {medium:?} n = {n}: {errs:?}");
+            }
+            assert_relative_eq!(r.displacement, r.free_displacement - p / r.stiffness, max_relative = 1e-9);
+        }
+    }
+}
+
+/// The mean of the field matters, not its shape: two fields with the same segment means
+/// give the same displacement, one uniform per segment, one the real steady profile.
+#[test]
+fn only_segment_means_matter() {
+    let d = design(Shape::Z, etact_actuator::Medium::Air);
+    let model = steady(&d);
+    let seg = model.steady_segment_rise();
+    let frame = FrameModel::new(&d, &options(8)).unwrap();
+    let steady = model.steady();
+    let real = frame.field(|s| steady.beam_rise(s), 0.0);
+    let mut piecewise = real.clone();
+    for (t, el) in piecewise.element_rise.iter_mut().zip(frame.elements()) {
+        *t = seg[el.segment];
+    }
+    let a = frame.solve_linear(&real, 0.0).unwrap();
+    let b = frame.solve_linear(&piecewise, 0.0).unwrap();
+    assert_relative_eq!(a.displacement, b.displacement, max_relative = 1e-10);
+    // Internal moments differ only through the axial-force distribution, which is the
+    // same per segment: the moments agree too.
+    assert_relative_eq!(a.max_moment, b.max_moment, max_relative = 1e-8);
+}
+
+/// V beam axial force in closed form: N = −EA·δ·ε·cos²θ/(sin²θ + ε·cos²θ), δ = αΔT·Lb,
+/// ε = (h0/Lb)², compressive; blocked, N = −EA·αΔT.
+#[test]
+fn v_axial_force_matches_closed_form() {
+    let d = design(Shape::V, etact_actuator::Medium::Vacuum);
+    let frame = FrameModel::new(&d, &options(4)).unwrap();
+    let dt = 260.0;
+    let r = frame.solve_linear(&frame.uniform_field(dt, 0.0), 0.0).unwrap();
+    let g = &d.params.geometry;
+    let mat = &d.params.material;
+    let ea = mat.youngs_modulus * d.beam_area;
+    let (s, c) = d.angle.sin_cos();
+    let eps = (g.beam_width / d.beam_length).powi(2);
+    let delta = mat.expansion_coefficient * dt * d.beam_length;
+    let n = ea / d.beam_length * delta * eps * c * c / (s * s + eps * c * c);
+    assert_relative_eq!(r.axial_force, n, max_relative = 1e-8);
+    assert_relative_eq!(r.blocked_axial_force, ea * mat.expansion_coefficient * dt, max_relative = 1e-8);
+    for e in &r.elements {
+        assert_relative_eq!(-e.axial, n, max_relative = 1e-8);
+    }
+    println!(
+        "V, ΔT = 260 K: N = {:.4e} N, P_cr = {:.4e} N, ratio {:.3} (blocked {:.3})",
+        r.axial_force, r.euler_load, r.buckling_ratio, r.blocked_buckling_ratio
+    );
+}

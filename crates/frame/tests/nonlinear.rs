@@ -1,0 +1,105 @@
+//! Co-rotational solution: reduces to the linear one for small rises, converges with the
+//! mesh, and quantifies the paper cases.
+
+use etact_actuator::{Medium, Shape};
+use etact_frame::{FrameMechanics, FrameModel, FrameOptions, frame_summary};
+
+use crate::common::{cases, design, loaded, rel, sci, steady};
+
+fn options(n: usize) -> FrameOptions {
+    FrameOptions {
+        elements_per_segment: n,
+        ..FrameOptions::default()
+    }
+}
+
+/// For a tiny rise the geometric nonlinearity vanishes: the nonlinear displacement and
+/// stiffness tend to the linear ones, the difference shrinking in proportion to ΔT.
+#[test]
+fn small_rise_reduces_to_linear() {
+    for (shape, medium) in cases() {
+        let d = design(shape, medium);
+        let frame = FrameModel::new(&d, &options(8)).unwrap();
+        let mut prev = f64::INFINITY;
+        for dt in [1e-2, 1e-3] {
+            let f = frame.uniform_field(dt, 0.0);
+            let lin = frame.solve_linear(&f, 0.0).unwrap();
+            let nl = frame.solve_nonlinear(&f, 0.0).unwrap();
+            let e = rel(nl.displacement, lin.displacement);
+            println!("{shape:?} {medium:?} ΔT = {dt:e} K: |y_nl/y_lin − 1| = {e:.3e}");
+            // First-order effect: the difference scales with ΔT (factor 10 here);
+            // allow 20 % for the second-order part.
+            assert!(e < 0.12 * prev || prev.is_infinite());
+            prev = e;
+            assert!(e < 1e-2);
+            assert!(rel(nl.stiffness, lin.stiffness) < 1e-2);
+        }
+    }
+}
+
+/// Mesh convergence of the nonlinear displacement: observed order ≈ 2.
+#[test]
+fn nonlinear_converges_with_mesh() {
+    for shape in [Shape::V, Shape::Z] {
+        let d = design(shape, Medium::Vacuum);
+        let model = steady(&d);
+        let st = model.steady();
+        let y: Vec<f64> = [4, 8, 16, 32]
+            .iter()
+            .map(|&n| {
+                let frame = FrameModel::new(&d, &options(n)).unwrap();
+                let field = frame.field(|s| st.beam_rise(s), 0.0);
+                frame.solve_nonlinear(&field, 0.0).unwrap().displacement
+            })
+            .collect();
+        let orders: Vec<f64> = (0..2)
+            .map(|i| ((y[i] - y[i + 1]) / (y[i + 1] - y[i + 2])).abs().log2())
+            .collect();
+        println!("{shape:?}: y(n = 4, 8, 16, 32) = {}, observed orders {orders:.3?}", sci(&y));
+        for p in orders {
+            // Second-order chord approximation of the curved deformed beam.
+            assert!((p - 2.0).abs() < 0.3, "{shape:?}: order {p}");
+        }
+    }
+}
+
+/// The paper cases, steady state: the nonlinear displacement beside the linear one, the
+/// axial force and its Euler ratio, with and without a load.
+#[test]
+fn paper_cases_nonlinear_beside_linear() {
+    for (shape, medium) in cases() {
+        let d = design(shape, medium);
+        let model = steady(&d);
+        let st = model.steady();
+        let opts = options(32);
+        let lin = frame_summary(&d, |s| st.beam_rise(s), 0.0, FrameMechanics::Frame, &opts).unwrap();
+        let nl =
+            frame_summary(&d, |s| st.beam_rise(s), 0.0, FrameMechanics::Nonlinear, &opts).unwrap();
+        println!(
+            "{shape:?} {medium:?}: y linear {:.4e} m, nonlinear {:.4e} m ({:+.1} %); K {:.4e} vs {:.4e} N/m; N {:.3e} vs {:.3e} N; N/P_cr {:.3} vs {:.3} (blocked {:.3})",
+            lin.displacement_m,
+            nl.displacement_m,
+            100.0 * (nl.displacement_m / lin.displacement_m - 1.0),
+            lin.stiffness_n_per_m,
+            nl.stiffness_n_per_m,
+            lin.axial_force_n,
+            nl.axial_force_n,
+            lin.buckling_ratio,
+            nl.buckling_ratio,
+            lin.blocked_buckling_ratio
+        );
+        assert!(nl.displacement_m > 0.0 && nl.stiffness_n_per_m > 0.0);
+        // With a load of half the linear blocked force the solution still converges and
+        // the shuttle moves less.
+        let dl = loaded(shape, medium, 0.5 * lin.blocked_force_n);
+        let nll =
+            frame_summary(&dl, |s| st.beam_rise(s), 0.0, FrameMechanics::Nonlinear, &opts).unwrap();
+        println!(
+            "   with P = {:.3e} N: y nonlinear {:.4e} m (linear {:.4e} m)",
+            0.5 * lin.blocked_force_n,
+            nll.displacement_m,
+            0.5 * lin.displacement_m
+        );
+        assert!(nll.displacement_m < nl.displacement_m);
+    }
+}

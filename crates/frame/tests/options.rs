@@ -1,0 +1,99 @@
+//! Shuttle expansion and errors.
+
+use approx::assert_relative_eq;
+use etact_actuator::{Mechanics, Medium, Shape, ZCompliance};
+use etact_frame::{FrameError, FrameModel, FrameOptions};
+
+use crate::common::{design, steady};
+
+fn with_shuttle(n: usize) -> FrameOptions {
+    FrameOptions {
+        elements_per_segment: n,
+        shuttle_expansion: true,
+        ..FrameOptions::default()
+    }
+}
+
+/// V: with the shuttle end pushed towards the anchor by δs = α·ΔTs·Ls/2,
+/// y = sinθ·(δ + δs·cosθ·(1 − ε))/(sin²θ + ε·cos²θ), δ = α·ΔT·Lb, ε = (h0/Lb)².
+#[test]
+fn v_shuttle_expansion_closed_form() {
+    let d = design(Shape::V, Medium::Vacuum);
+    let model = steady(&d);
+    let st = model.steady();
+    let frame = FrameModel::new(&d, &with_shuttle(4)).unwrap();
+    let field = frame.field(|s| st.beam_rise(s), st.shuttle_mean_rise());
+    let r = frame.solve_linear(&field, 0.0).unwrap();
+    let mat = &d.params.material;
+    let ds = mat.expansion_coefficient * st.shuttle_mean_rise() * 0.5 * d.shuttle_length;
+    assert_relative_eq!(r.shuttle_end_shift, ds, max_relative = 1e-14);
+    let (s, c) = d.angle.sin_cos();
+    let eps = (d.params.geometry.beam_width / d.beam_length).powi(2);
+    let delta = mat.expansion_coefficient * model.steady_segment_rise()[0] * d.beam_length;
+    let y = s * (delta + ds * c * (1.0 - eps)) / (s * s + eps * c * c);
+    assert_relative_eq!(r.displacement, y, max_relative = 1e-8);
+    let base = Mechanics::closed_form(&d).free_displacement(&model.steady_segment_rise()[..1]);
+    println!(
+        "V vacuum: shuttle expansion δs = {ds:.4e} m raises y from {base:.4e} to {:.4e} m ({:+.2} %)",
+        r.displacement,
+        100.0 * (r.displacement / base - 1.0)
+    );
+}
+
+/// Z: the shuttle-end shift acts as an extra free elongation of L1 ∪ L3, y += G1·δs.
+#[test]
+fn z_shuttle_expansion_closed_form() {
+    for medium in [Medium::Vacuum, Medium::Air] {
+        let d = design(Shape::Z, medium);
+        let model = steady(&d);
+        let st = model.steady();
+        let frame = FrameModel::new(&d, &with_shuttle(4)).unwrap();
+        let field = frame.field(|s| st.beam_rise(s), st.shuttle_mean_rise());
+        let r = frame.solve_linear(&field, 0.0).unwrap();
+        let g = &d.params.geometry;
+        let e = d.params.material.youngs_modulus;
+        let l = |i: usize| d.segments[i].length();
+        let zc = ZCompliance::new(
+            l(0),
+            l(1),
+            l(2),
+            e * g.thickness * g.beam_width.powi(3) / 12.0,
+            e * d.beam_area,
+        );
+        let seg = model.steady_segment_rise();
+        let base = Mechanics::closed_form(&d).free_displacement(&seg);
+        let y = base + zc.g1() * r.shuttle_end_shift;
+        assert_relative_eq!(r.displacement, y, max_relative = 1e-8);
+        println!(
+            "Z {medium:?}: shuttle expansion δs = {:.4e} m raises y from {base:.4e} to {:.4e} m ({:+.2} %)",
+            r.shuttle_end_shift,
+            r.displacement,
+            100.0 * (r.displacement / base - 1.0)
+        );
+    }
+}
+
+#[test]
+fn invalid_inputs_are_errors() {
+    let d = design(Shape::V, Medium::Vacuum);
+    let bad = FrameOptions {
+        elements_per_segment: 0,
+        ..FrameOptions::default()
+    };
+    assert!(matches!(
+        FrameModel::new(&d, &bad),
+        Err(FrameError::InvalidOption { name: "elements_per_segment", .. })
+    ));
+    let frame = FrameModel::new(&d, &FrameOptions::default()).unwrap();
+    let mut field = frame.uniform_field(1.0, 0.0);
+    field.element_rise[3] = f64::NAN;
+    assert!(matches!(
+        frame.solve_linear(&field, 0.0),
+        Err(FrameError::NonFiniteRise { element: 3, .. })
+    ));
+    field.element_rise.pop();
+    assert!(matches!(
+        frame.solve_nonlinear(&field, 0.0),
+        Err(FrameError::RiseCount { .. })
+    ));
+}

@@ -14,6 +14,7 @@ use etact_actuator::{
 };
 use etact_analytic::{AnalyticModel, AnalyticOptions};
 use etact_fv::{FvOptions, FvSolver, SolverStats};
+use etact_validation::{Resolution, ValidationError, ValidationOptions};
 use serde_json::json;
 
 /// Largest number of output samples accepted (each row is ~100 bytes of output).
@@ -73,6 +74,19 @@ enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Csv)]
         format: Format,
+    },
+    /// Write the validation report (the paper's Figs. 5, 6, 9, 10 and Table 5, analytical
+    /// against finite volumes) into a directory; exit code 1 if a pass criterion fails.
+    Validate {
+        /// Report directory (created if absent; must be empty unless --force).
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Coarser sampling of the curves (same grid and criteria), for quick checks.
+        #[arg(long)]
+        reduced: bool,
+        /// Write into an existing non-empty directory.
+        #[arg(long)]
+        force: bool,
     },
     /// Temperature rise along the whole actuator at one time.
     Profile {
@@ -356,6 +370,52 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     )
                     .map_err(solver_error)?;
                 }
+            }
+        }
+        Command::Validate {
+            out: dir,
+            reduced,
+            force,
+        } => {
+            let options = ValidationOptions {
+                out_dir: dir,
+                resolution: if reduced {
+                    Resolution::Reduced
+                } else {
+                    Resolution::Full
+                },
+                force,
+            };
+            let outcome = etact_validation::run(&options).map_err(|e| match e {
+                ValidationError::OutDirNotEmpty { .. } | ValidationError::NotADirectory { .. } => {
+                    input_error(e)
+                }
+                e => solver_error(e),
+            })?;
+            for c in &outcome.criteria {
+                writeln!(
+                    out,
+                    "{:4}  {}: {:.3e} {} (limit {})",
+                    if c.passed { "ok" } else { "FAIL" },
+                    c.name,
+                    c.measured,
+                    c.unit,
+                    c.limit_text
+                )
+                .map_err(solver_error)?;
+            }
+            writeln!(
+                out,
+                "report written to {}",
+                outcome.out_dir.join("index.html").display()
+            )
+            .map_err(solver_error)?;
+            if !outcome.passed() {
+                out.flush().map_err(solver_error)?;
+                return Err(solver_error(format!(
+                    "{} validation criteria failed (see the report)",
+                    outcome.failures().count()
+                )));
             }
         }
         Command::Profile {

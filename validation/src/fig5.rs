@@ -10,7 +10,7 @@ use crate::cases::{self, medium_name, shape_name};
 use crate::doc::{Block, Document};
 use crate::error::ValidationError;
 use crate::output::{Csv, OutDir};
-use crate::plot::{BLUE, Chart, Legend, RED, Series, Stroke};
+use crate::plot::{BLUE, Chart, Legend, RED, Series, Stroke, light};
 use crate::{Criterion, Resolution};
 
 /// Largest allowed |analytical − FV| of the shuttle-centre rise over the cycle [K].
@@ -166,17 +166,18 @@ pub(crate) fn build(
                     .map(|(t, y)| (t * 1e3, y * scale))
                     .collect()
             };
+            // FV first, wide and light, so the dashed analytical curve stays visible on top.
+            series.push(Series::new(
+                format!("{m}, FV (CVODE)"),
+                pts(f),
+                light(color, 0.55),
+                Stroke::Wide,
+            ));
             series.push(Series::new(
                 format!("{m}, analytical"),
                 pts(a),
                 color,
                 Stroke::Dashed,
-            ));
-            series.push(Series::new(
-                format!("{m}, FV (CVODE)"),
-                pts(f),
-                color,
-                Stroke::Solid,
             ));
             let unit = if temperature {
                 "rise_K"
@@ -249,7 +250,7 @@ pub(crate) fn build(
             csv_file: format!("{name}.csv"),
             svg,
             caption: format!(
-                "Fig. 5{letter}. {what} of the {} actuator; dashed analytical, solid FV (CVODE).",
+                "Fig. 5{letter}. {what} of the {} actuator; dashed analytical, wide solid FV (CVODE).",
                 shape_name(shape)
             ),
         });

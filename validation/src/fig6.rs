@@ -17,6 +17,17 @@ const U_MAX: f64 = 10.0;
 /// Voltages of the FV points [V].
 const FV_VOLTAGES: [f64; 5] = [2.0, 4.0, 6.0, 8.0, 10.0];
 
+/// One panel: file stem, title, y label, the quantity, its scale to the plotted unit,
+/// the media shown.
+type Panel = (
+    &'static str,
+    &'static str,
+    &'static str,
+    fn(&Steady) -> f64,
+    f64,
+    &'static [Medium],
+);
+
 /// Steady outputs of one design at one voltage.
 #[derive(Debug, Clone, Copy, Default)]
 struct Steady {
@@ -154,8 +165,7 @@ pub(crate) fn build(
         FV_VOLTAGES
     ));
 
-    type Pick = fn(&Steady) -> f64;
-    let panels: [(&str, &str, &str, Pick, f64, &[Medium]); 3] = [
+    let panels: [Panel; 3] = [
         (
             "fig6a",
             "Fig. 6a: steady displacement vs voltage (vacuum)",

@@ -14,11 +14,20 @@ pub(crate) const GREEN: RGBColor = RGBColor(42, 140, 64);
 /// Colour of a fourth curve.
 pub(crate) const ORANGE: RGBColor = RGBColor(214, 128, 20);
 
+/// A lighter tint of a colour (a fraction `f` of the way to white), for a wide
+/// reference line drawn under a dashed one.
+pub(crate) fn light(c: RGBColor, f: f64) -> RGBColor {
+    let mix = |v: u8| (f64::from(v) + f * (255.0 - f64::from(v))).round() as u8;
+    RGBColor(mix(c.0), mix(c.1), mix(c.2))
+}
+
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Stroke {
     /// Solid line.
     Solid,
+    /// Wide solid line, for a reference curve under a dashed one.
+    Wide,
     /// Dashed line.
     Dashed,
     /// Markers only, no line.
@@ -132,7 +141,12 @@ impl Chart {
                 };
                 let fill = style.filled();
                 match s.stroke {
-                    Stroke::Solid => {
+                    Stroke::Solid | Stroke::Wide => {
+                        let style = if s.stroke == Stroke::Wide {
+                            style.stroke_width(4)
+                        } else {
+                            style
+                        };
                         chart
                             .draw_series(LineSeries::new(s.points.iter().copied(), style))
                             .map_err(|e| err(&e))?

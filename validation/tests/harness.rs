@@ -1,0 +1,285 @@
+//! The harness at reduced resolution: criteria evaluated, files written, CSVs valid,
+//! overwrite refused, exit codes.
+
+use std::fs;
+use std::path::Path;
+use std::process::Command;
+use std::sync::OnceLock;
+
+use etact_validation::{ReportOutcome, Resolution, ValidationError, ValidationOptions, run};
+
+use crate::scratch;
+
+/// One reduced run shared by the tests that only read its output.
+fn reduced() -> &'static ReportOutcome {
+    static OUTCOME: OnceLock<ReportOutcome> = OnceLock::new();
+    OUTCOME.get_or_init(|| {
+        run(&ValidationOptions {
+            out_dir: scratch("reduced"),
+            resolution: Resolution::Reduced,
+            force: false,
+        })
+        .expect("the report is produced")
+    })
+}
+
+#[test]
+fn fig5_criteria_are_evaluated_and_pass() {
+    let out = reduced();
+    let fig5: Vec<_> = out
+        .criteria
+        .iter()
+        .filter(|c| c.name.starts_with("Fig. 5"))
+        .collect();
+    // 4 panels × 2 media.
+    assert_eq!(fig5.len(), 8);
+    for c in &fig5 {
+        assert!(c.measured.is_finite() && c.measured >= 0.0, "{c:?}");
+        assert_eq!(c.passed, c.measured < c.limit, "{c:?}");
+        assert!(c.passed, "{}: {:e} ≥ {:e}", c.name, c.measured, c.limit);
+    }
+    // The temperature limit is 0.05 K, the displacement limit 0.1 % of steady.
+    assert!(fig5.iter().any(|c| c.limit == 0.05 && c.unit == "K"));
+    assert!(fig5.iter().any(|c| c.limit == 1e-3 && c.unit.is_empty()));
+}
+
+#[test]
+fn table5_criterion_is_evaluated_and_matches_the_table() {
+    let out = reduced();
+    let t5: Vec<_> = out
+        .criteria
+        .iter()
+        .filter(|c| c.name.starts_with("Table 5"))
+        .collect();
+    assert_eq!(t5.len(), 1);
+    let c = t5[0];
+    let md = fs::read_to_string(out.out_dir.join("report.md")).unwrap();
+    let disagree_rows: Vec<&str> = md
+        .lines()
+        .filter(|l| l.starts_with("| vacuum |") || l.starts_with("| air |"))
+        .filter(|l| l.contains("| disagree |"))
+        .collect();
+    assert_eq!(c.measured, disagree_rows.len() as f64);
+    assert_eq!(c.passed, disagree_rows.is_empty());
+    // 14 rows: 7 parameters × 2 media.
+    let rows = md
+        .lines()
+        .filter(|l| l.starts_with("| vacuum |") || l.starts_with("| air |"))
+        .filter(|l| l.contains("| agree |") || l.contains("| disagree |"))
+        .count();
+    assert_eq!(rows, 14);
+    // The model's known disagreement with the paper: h0 in air, where the printed shape
+    // factor makes ε0 fall with h0 faster than the smaller H speeds the response. Any
+    // other disagreement, or this one disappearing, must be looked at.
+    assert_eq!(disagree_rows.len(), 1, "{disagree_rows:#?}");
+    assert!(
+        disagree_rows[0].starts_with("| air | h0 "),
+        "{}",
+        disagree_rows[0]
+    );
+    assert!(!out.passed());
+}
+
+#[test]
+fn statements_are_checked() {
+    let out = reduced();
+    assert_eq!(out.statements.len(), 4);
+    for s in &out.statements {
+        assert!(!s.detail.is_empty());
+    }
+}
+
+fn check_csv(path: &Path) {
+    let text = fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    assert!(header.len() >= 2, "{}", path.display());
+    let mut rows = 0;
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), header.len(), "{}: {line}", path.display());
+        for c in cells {
+            let v: f64 = c
+                .parse()
+                .unwrap_or_else(|_| panic!("{}: `{c}`", path.display()));
+            assert!(v.is_finite(), "{}: {c}", path.display());
+        }
+        rows += 1;
+    }
+    assert!(rows >= 2, "{}", path.display());
+}
+
+#[test]
+fn files_exist_and_csvs_parse() {
+    let out = reduced();
+    let dir = &out.out_dir;
+    for name in [
+        "index.html",
+        "report.md",
+        "fig5a.svg",
+        "fig5b.svg",
+        "fig5c.svg",
+        "fig5d.svg",
+        "fig6a.svg",
+        "fig6b.svg",
+        "fig6c.svg",
+        "fig9.svg",
+        "fig10.svg",
+    ] {
+        let p = dir.join(name);
+        assert!(p.is_file(), "{} missing", p.display());
+        assert!(
+            fs::metadata(&p).unwrap().len() > 500,
+            "{} too small",
+            p.display()
+        );
+        if name.ends_with(".svg") {
+            let csv = p.with_extension("csv");
+            assert!(csv.is_file(), "{} missing", csv.display());
+            let svg = fs::read_to_string(&p).unwrap();
+            assert!(svg.trim_start().starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        }
+    }
+    let mut csvs = 0;
+    for entry in fs::read_dir(dir).unwrap() {
+        let p = entry.unwrap().path();
+        let name = p.file_name().unwrap().to_string_lossy().to_string();
+        assert!(!name.starts_with('.'), "temporary file left behind: {name}");
+        if name.ends_with(".csv") {
+            check_csv(&p);
+            csvs += 1;
+        }
+    }
+    assert_eq!(csvs, 10);
+    // Every file reported as written exists.
+    for f in &out.files {
+        assert!(f.is_file(), "{}", f.display());
+    }
+    // The Fig. 5 CSVs hold the whole 16 ms cycle.
+    let text = fs::read_to_string(dir.join("fig5a.csv")).unwrap();
+    let last: f64 = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((last - 16e-3).abs() < 1e-12);
+}
+
+#[test]
+fn html_is_self_contained() {
+    let out = reduced();
+    let html = fs::read_to_string(out.out_dir.join("index.html")).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(html.contains("<meta charset=\"utf-8\">"));
+    assert_eq!(html.matches("<svg").count(), 9, "every figure inlined");
+    assert!(!html.contains("<script"), "no script");
+    assert!(
+        !html.contains("http://")
+            || html.matches("http://").count()
+                == html.matches("xmlns=\"http://www.w3.org/2000/svg\"").count(),
+        "no network references other than the SVG namespace"
+    );
+    assert!(!html.contains("https://"));
+    assert!(html.contains("Pass criteria"));
+}
+
+#[test]
+fn existing_out_dir_is_refused_without_force() {
+    let dir = scratch("refuse");
+    fs::create_dir_all(&dir).unwrap();
+    fs::write(dir.join("keep.txt"), "user data").unwrap();
+    let options = ValidationOptions {
+        out_dir: dir.clone(),
+        resolution: Resolution::Reduced,
+        force: false,
+    };
+    let err = run(&options).unwrap_err();
+    assert!(
+        matches!(err, ValidationError::OutDirNotEmpty { .. }),
+        "{err}"
+    );
+    // Nothing was written.
+    assert_eq!(fs::read_dir(&dir).unwrap().count(), 1);
+    // With force the report is written beside the existing file.
+    let out = run(&ValidationOptions {
+        force: true,
+        ..options
+    })
+    .unwrap();
+    assert!(out.out_dir.join("index.html").is_file());
+    assert_eq!(
+        fs::read_to_string(dir.join("keep.txt")).unwrap(),
+        "user data"
+    );
+    // An empty existing directory is fine without force.
+    let empty = scratch("empty");
+    fs::create_dir_all(&empty).unwrap();
+    run(&ValidationOptions {
+        out_dir: empty,
+        resolution: Resolution::Reduced,
+        force: false,
+    })
+    .unwrap();
+}
+
+#[test]
+fn out_path_that_is_a_file_is_refused() {
+    let dir = scratch("file");
+    fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("report");
+    fs::write(&file, "x").unwrap();
+    let err = run(&ValidationOptions {
+        out_dir: file,
+        resolution: Resolution::Reduced,
+        force: true,
+    })
+    .unwrap_err();
+    assert!(
+        matches!(err, ValidationError::NotADirectory { .. }),
+        "{err}"
+    );
+}
+
+fn exe() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_etact-validation"))
+}
+
+#[test]
+fn binary_exit_codes() {
+    // Bad arguments: 2.
+    let s = exe().arg("--bogus").status().unwrap();
+    assert_eq!(s.code(), Some(2));
+    let s = exe().status().unwrap();
+    assert_eq!(s.code(), Some(2), "--out is required");
+    // Existing non-empty directory without --force: 2.
+    let dir = scratch("bin-refuse");
+    fs::create_dir_all(&dir).unwrap();
+    fs::write(dir.join("x"), "x").unwrap();
+    let s = exe()
+        .arg("--out")
+        .arg(&dir)
+        .arg("--reduced")
+        .status()
+        .unwrap();
+    assert_eq!(s.code(), Some(2));
+    // A run: 0 when every criterion holds, 1 otherwise, as the library says.
+    let dir = scratch("bin-run");
+    let o = exe()
+        .arg("--out")
+        .arg(&dir)
+        .arg("--reduced")
+        .output()
+        .unwrap();
+    let expected = if reduced().passed() { 0 } else { 1 };
+    assert_eq!(
+        o.status.code(),
+        Some(expected),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(dir.join("index.html").is_file());
+}

@@ -13,6 +13,7 @@ use etact_actuator::{
     uniform_times, validity_warnings,
 };
 use etact_analytic::{AnalyticModel, AnalyticOptions};
+use etact_frame::{FrameMechanics, FrameOptions, FrameSummary, frame_summary};
 use etact_fv::{FvOptions, FvSolver, SolverStats};
 use etact_validation::{Resolution, ValidationError, ValidationOptions};
 use serde_json::json;
@@ -53,6 +54,13 @@ enum Command {
         /// Number of excited modes to report (eigenvalues, time constants).
         #[arg(long, default_value_t = 10, value_name = "N")]
         modes: usize,
+        /// Which mechanics gives displacement_m, blocked_force_N and stiffness_N_per_m:
+        /// the closed form, the linear frame model, or the geometrically nonlinear frame.
+        #[arg(long, value_enum, default_value_t = MechanicsModel::Linear)]
+        mechanics: MechanicsModel,
+        /// Frame models: impose the shuttle's own thermal expansion at the beam ends.
+        #[arg(long)]
+        shuttle_expansion: bool,
     },
     /// Time response over heating (drive.heating_time) then cooling (drive.cooling_time).
     Simulate {
@@ -148,6 +156,16 @@ enum Solver {
     Analytic,
     /// Finite volumes integrated with CVODE.
     Fv,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum MechanicsModel {
+    /// Closed form of eqs. (42)–(43) (Castigliano), linear.
+    Linear,
+    /// 2-D Euler–Bernoulli frame, linear.
+    Frame,
+    /// 2-D frame, geometrically nonlinear (co-rotational).
+    Nonlinear,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -283,6 +301,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             solver,
             json,
             modes,
+            mechanics,
+            shuttle_expansion,
         } => {
             if !(1..=10_000).contains(&modes) {
                 return Err(input_error(format!(
@@ -291,8 +311,21 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             let design = load_design(&input)?;
             let mut thermal = Thermal::new(&design, &solver)?;
-            let (summary, stats) = summarise(&design, &mut thermal, modes)?;
-            let warnings = validity_warnings(&design, summary.steady.max_rise_k);
+            let (mut summary, stats) = summarise(&design, &mut thermal, modes)?;
+            let frame = frame_mechanics(&design, &mut thermal, mechanics, shuttle_expansion)?;
+            if mechanics != MechanicsModel::Linear {
+                summary.displacement_m = frame.displacement_m;
+                summary.blocked_force_n = frame.blocked_force_n;
+                summary.stiffness_n_per_m = frame.stiffness_n_per_m;
+                summary.force_n = frame.blocked_force_n - design.params.drive.load_force;
+            }
+            let mut warnings = validity_warnings(&design, summary.steady.max_rise_k);
+            if frame.buckling_ratio > 1.0 {
+                warnings.push(format!(
+                    "axial force {:.3e} N is {:.2} times the Euler load of a clamped–guided beam: the beams may buckle and linear theory does not hold",
+                    frame.axial_force_n, frame.buckling_ratio
+                ));
+            }
             for w in &warnings {
                 eprintln!("etact: warning: {w}");
             }
@@ -305,6 +338,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 if let Some(s) = stats {
                     value["solver_stats"] = serde_json::to_value(s).map_err(solver_error)?;
                 }
+                value["mechanics"] = json!(match mechanics {
+                    MechanicsModel::Linear => "linear",
+                    MechanicsModel::Frame => "frame",
+                    MechanicsModel::Nonlinear => "nonlinear",
+                });
+                value["axial_force_N"] = json!(frame.axial_force_n);
+                value["buckling_ratio"] = json!(frame.buckling_ratio);
                 value["warnings"] = json!(warnings);
                 writeln!(
                     out,
@@ -314,6 +354,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .map_err(solver_error)?;
             } else {
                 print_summary(&mut out, &design, &summary, stats.as_ref()).map_err(solver_error)?;
+                writeln!(
+                    out,
+                    "  {:<34} {:>14.4e} N (buckling ratio {:.4})",
+                    "axial force in a beam (compression)",
+                    frame.axial_force_n,
+                    frame.buckling_ratio
+                )
+                .map_err(solver_error)?;
             }
         }
         Command::Simulate {
@@ -493,6 +541,56 @@ fn summarise(
             ))
         }
     }
+}
+
+/// Frame mechanics of the steady state: the beam's rise along its arc and the shuttle's
+/// mean rise from the chosen thermal solver. `Linear` still runs the linear frame, for
+/// the axial force and the buckling ratio.
+fn frame_mechanics(
+    design: &Design,
+    thermal: &mut Thermal,
+    model: MechanicsModel,
+    shuttle_expansion: bool,
+) -> Result<FrameSummary, Failure> {
+    let options = FrameOptions {
+        shuttle_expansion,
+        ..Default::default()
+    };
+    let which = match model {
+        MechanicsModel::Nonlinear => FrameMechanics::Nonlinear,
+        _ => FrameMechanics::Frame,
+    };
+    let (lb, ls) = (design.beam_length, design.shuttle_length);
+    let result = match thermal {
+        Thermal::Analytic(m) => {
+            let w = m.steady();
+            frame_summary(
+                design,
+                |s| w.beam_rise(s),
+                w.shuttle_mean_rise(),
+                which,
+                &options,
+            )
+        }
+        Thermal::Fv(s) => {
+            let p = s.steady_state().profile;
+            let at = |x: f64| {
+                let i = p
+                    .x_m
+                    .partition_point(|&xi| xi < x)
+                    .clamp(1, p.x_m.len() - 1);
+                let (x0, x1) = (p.x_m[i - 1], p.x_m[i]);
+                let f = ((x - x0) / (x1 - x0)).clamp(0.0, 1.0);
+                p.rise_k[i - 1] + f * (p.rise_k[i] - p.rise_k[i - 1])
+            };
+            let shuttle: Vec<f64> = (0..200)
+                .map(|j| at(lb + ls * (j as f64 + 0.5) / 200.0))
+                .collect();
+            let mean = shuttle.iter().sum::<f64>() / shuttle.len() as f64;
+            frame_summary(design, at, mean, which, &options)
+        }
+    };
+    result.map_err(solver_error)
 }
 
 /// Rise time (10 %–90 % of the steady beam-mean rise) of the FV simulation: CVODE on a

@@ -114,7 +114,7 @@ impl Document {
                     let id = slug(t);
                     s.push_str(&format!("<h{n} id=\"{id}\">{}</h{n}>\n", esc(t), n = l + 1));
                 }
-                Block::Para(t) => s.push_str(&format!("<p>{}</p>\n", esc(t))),
+                Block::Para(t) => s.push_str(&format!("<p>{}</p>\n", inline_code(&esc(t)))),
                 Block::List(items) => {
                     s.push_str("<ul>\n");
                     for i in items {
@@ -192,6 +192,21 @@ pub(crate) fn esc(t: &str) -> String {
             '>' => s.push_str("&gt;"),
             '"' => s.push_str("&quot;"),
             _ => s.push(c),
+        }
+    }
+    s
+}
+
+/// Turns `code` spans of already escaped text into `<code>` elements.
+fn inline_code(t: &str) -> String {
+    let mut s = String::with_capacity(t.len());
+    for (i, part) in t.split('`').enumerate() {
+        if i % 2 == 1 {
+            s.push_str("<code>");
+            s.push_str(part);
+            s.push_str("</code>");
+        } else {
+            s.push_str(part);
         }
     }
     s

@@ -106,10 +106,12 @@ pub(crate) fn build(
          driven by U = 5 V for 8 ms, then cooled for 8 ms, in vacuum and in air. Dashed: the \
          closed-form Fourier series (eigenvalues from the factored eq. (19), coefficients as the \
          H-weighted projection of eq. (24), cooling as step(t) − step(t − t_h)). Solid: the \
-         independent cell-centred finite-volume solution integrated by CVODE (BDF, rtol = 1e-6, \
-         atol = 1e-6 K) on the default grid of {} cells per beam. Displacement from the shared \
+         independent cell-centred finite-volume solution integrated by CVODE (BDF, rtol = {:e}, \
+         atol = {:e} K) on the default grid of {} cells per beam. Displacement from the shared \
          closed-form mechanics (eqs. 42–49 as corrected) applied to each solver's segment-mean \
          rises. Differences are taken over all {samples} equally spaced samples of the 16 ms cycle.",
+        FvOptions::default().rtol,
+        FvOptions::default().atol,
         FvOptions::default().cells_per_beam
     ));
     let mut criteria = Vec::new();

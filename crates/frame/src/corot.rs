@@ -17,7 +17,9 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, RowVector6, Vector3};
 
 use crate::error::FrameError;
-use crate::model::{ElementForces, FrameField, FrameModel, FrameResult, add_block};
+use crate::model::{
+    ElementForces, FrameField, FrameModel, FrameResult, HALF_BAND, add_block, band_solve,
+};
 
 /// Internal force vector, tangent and element forces at displacements u with the thermal
 /// field scaled by `scale`.
@@ -127,9 +129,8 @@ impl FrameModel {
             let mut iterations = 0;
             loop {
                 state = self.corot_state(&u, field, lambda);
-                let res = DVector::from_fn(free.len(), |i, _| {
-                    state.force[free[i]] - f_ext[free[i]]
-                });
+                let res =
+                    DVector::from_fn(free.len(), |i, _| state.force[free[i]] - f_ext[free[i]]);
                 let rel = res.norm() / force_scale;
                 if !rel.is_finite() {
                     return Err(FrameError::NotConverged {
@@ -151,7 +152,7 @@ impl FrameModel {
                 let kff = DMatrix::from_fn(free.len(), free.len(), |i, j| {
                     state.tangent[(free[i], free[j])]
                 });
-                let du = kff.lu().solve(&res).ok_or(FrameError::Singular {
+                let du = band_solve(&kff, &res, HALF_BAND).ok_or(FrameError::Singular {
                     stage: "nonlinear tangent",
                 })?;
                 for (i, &d) in free.iter().enumerate() {
@@ -214,7 +215,7 @@ impl FrameModel {
             .expect("tip v is free");
         let mut e = DVector::zeros(free.len());
         e[iv] = 1.0;
-        let compliance = kff.lu().solve(&e).ok_or(FrameError::Singular {
+        let compliance = band_solve(&kff, &e, HALF_BAND).ok_or(FrameError::Singular {
             stage: "nonlinear stiffness",
         })?[iv];
         let (_, blocked_state, _) = self.corot_path(field, 0.0, shift, true)?;

@@ -27,7 +27,8 @@ const GAUSS_W: [f64; 5] = [
 /// Options of the frame model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrameOptions {
-    /// Number of Euler–Bernoulli elements in each straight segment of the beam (≥ 1).
+    /// Number of Euler–Bernoulli elements in each straight segment of the beam, in
+    /// [1, 200] (the matrices are stored dense).
     /// Cubic elements are exact for end loads, so the linear solution does not depend on
     /// it; the co-rotational solution converges as it grows.
     pub elements_per_segment: usize,
@@ -57,11 +58,11 @@ impl Default for FrameOptions {
 impl FrameOptions {
     /// Checks every option against its valid range.
     pub fn validate(&self) -> Result<(), FrameError> {
-        if !(1..=10_000).contains(&self.elements_per_segment) {
+        if !(1..=200).contains(&self.elements_per_segment) {
             return Err(FrameError::InvalidOption {
                 name: "elements_per_segment",
                 value: self.elements_per_segment as f64,
-                range: "[1, 10000]",
+                range: "[1, 200]",
             });
         }
         if !(1..=100_000).contains(&self.load_steps) {
@@ -456,10 +457,7 @@ impl FrameModel {
         let kff = DMatrix::from_fn(free.len(), free.len(), |i, j| k[(free[i], free[j])]);
         let ku = k * &u;
         let rhs = DVector::from_fn(free.len(), |i, _| f[free[i]] - ku[free[i]]);
-        let sol = kff
-            .cholesky()
-            .ok_or(FrameError::Singular { stage })?
-            .solve(&rhs);
+        let sol = band_solve(&kff, &rhs, HALF_BAND).ok_or(FrameError::Singular { stage })?;
         for (i, &d) in free.iter().enumerate() {
             u[d] = sol[i];
         }
@@ -545,11 +543,8 @@ impl FrameModel {
         elements: Vec<ElementForces>,
         blocked: &[ElementForces],
     ) -> FrameResult {
-        let compression = |f: &[ElementForces]| {
-            f.iter()
-                .map(|e| -e.axial)
-                .fold(f64::NEG_INFINITY, f64::max)
-        };
+        let compression =
+            |f: &[ElementForces]| f.iter().map(|e| -e.axial).fold(f64::NEG_INFINITY, f64::max);
         let axial_force = compression(&elements);
         let blocked_axial_force = compression(blocked);
         let max_moment = elements
@@ -573,6 +568,46 @@ impl FrameModel {
             elements,
         }
     }
+}
+
+/// Half-bandwidth of the reduced matrices: the dofs of one node couple only to those of
+/// its neighbours, at most 5 positions away in node order.
+pub(crate) const HALF_BAND: usize = 5;
+
+/// Solves A·x = b for a matrix with half-bandwidth `hb` by Gaussian elimination within
+/// the band, O(n·hb²). Without pivoting; if a pivot is small (|a_kk| ≤ 1e-13·max|a_k·|),
+/// falls back to the dense LU with partial pivoting. `None` if A is singular.
+pub(crate) fn band_solve(a: &DMatrix<f64>, b: &DVector<f64>, hb: usize) -> Option<DVector<f64>> {
+    let n = b.len();
+    let mut m = a.clone();
+    let mut x = b.clone();
+    for k in 0..n {
+        let end = (k + hb + 1).min(n);
+        let row_max = (k..end).fold(0.0_f64, |r, j| r.max(m[(k, j)].abs()));
+        let piv = m[(k, k)];
+        if piv.is_nan() || piv.abs() <= 1e-13 * row_max {
+            return a.clone().lu().solve(b);
+        }
+        for i in (k + 1)..end {
+            let f = m[(i, k)] / piv;
+            if f == 0.0 {
+                continue;
+            }
+            for j in k..end {
+                m[(i, j)] -= f * m[(k, j)];
+            }
+            x[i] -= f * x[k];
+        }
+    }
+    for k in (0..n).rev() {
+        let end = (k + hb + 1).min(n);
+        let mut v = x[k];
+        for j in (k + 1)..end {
+            v -= m[(k, j)] * x[j];
+        }
+        x[k] = v / m[(k, k)];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 /// Adds a 6×6 element block for element e (nodes e, e+1) into the global matrix.

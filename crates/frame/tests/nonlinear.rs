@@ -55,7 +55,10 @@ fn nonlinear_converges_with_mesh() {
         let orders: Vec<f64> = (0..2)
             .map(|i| ((y[i] - y[i + 1]) / (y[i + 1] - y[i + 2])).abs().log2())
             .collect();
-        println!("{shape:?}: y(n = 4, 8, 16, 32) = {}, observed orders {orders:.3?}", sci(&y));
+        println!(
+            "{shape:?}: y(n = 4, 8, 16, 32) = {}, observed orders {orders:.3?}",
+            sci(&y)
+        );
         for p in orders {
             // Second-order chord approximation of the curved deformed beam.
             assert!((p - 2.0).abs() < 0.3, "{shape:?}: order {p}");
@@ -72,9 +75,16 @@ fn paper_cases_nonlinear_beside_linear() {
         let model = steady(&d);
         let st = model.steady();
         let opts = options(32);
-        let lin = frame_summary(&d, |s| st.beam_rise(s), 0.0, FrameMechanics::Frame, &opts).unwrap();
-        let nl =
-            frame_summary(&d, |s| st.beam_rise(s), 0.0, FrameMechanics::Nonlinear, &opts).unwrap();
+        let lin =
+            frame_summary(&d, |s| st.beam_rise(s), 0.0, FrameMechanics::Frame, &opts).unwrap();
+        let nl = frame_summary(
+            &d,
+            |s| st.beam_rise(s),
+            0.0,
+            FrameMechanics::Nonlinear,
+            &opts,
+        )
+        .unwrap();
         println!(
             "{shape:?} {medium:?}: y linear {:.4e} m, nonlinear {:.4e} m ({:+.1} %); K {:.4e} vs {:.4e} N/m; N {:.3e} vs {:.3e} N; N/P_cr {:.3} vs {:.3} (blocked {:.3})",
             lin.displacement_m,
@@ -92,8 +102,14 @@ fn paper_cases_nonlinear_beside_linear() {
         // With a load of half the linear blocked force the solution still converges and
         // the shuttle moves less.
         let dl = loaded(shape, medium, 0.5 * lin.blocked_force_n);
-        let nll =
-            frame_summary(&dl, |s| st.beam_rise(s), 0.0, FrameMechanics::Nonlinear, &opts).unwrap();
+        let nll = frame_summary(
+            &dl,
+            |s| st.beam_rise(s),
+            0.0,
+            FrameMechanics::Nonlinear,
+            &opts,
+        )
+        .unwrap();
         println!(
             "   with P = {:.3e} N: y nonlinear {:.4e} m (linear {:.4e} m)",
             0.5 * lin.blocked_force_n,

@@ -82,7 +82,10 @@ fn invalid_inputs_are_errors() {
     };
     assert!(matches!(
         FrameModel::new(&d, &bad),
-        Err(FrameError::InvalidOption { name: "elements_per_segment", .. })
+        Err(FrameError::InvalidOption {
+            name: "elements_per_segment",
+            ..
+        })
     ));
     let frame = FrameModel::new(&d, &FrameOptions::default()).unwrap();
     let mut field = frame.uniform_field(1.0, 0.0);

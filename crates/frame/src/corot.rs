@@ -9,7 +9,7 @@
 //!   M1 = (EI/L_e)(4θ1 + 2θ2), M2 = (EI/L_e)(2θ1 + 4θ2).
 //!
 //! With r = (−c, −s, 0, c, s, 0), z = (s, −c, 0, −s, c, 0) (c, s of the current chord),
-//! B = [r; e3 − z/l_n; e6 − z/l_n], the internal force is f = Bᵀ(N, M1, M2) and the
+//! B = \[r; e3 − z/l_n; e6 − z/l_n\], the internal force is f = Bᵀ(N, M1, M2) and the
 //! tangent K_T = BᵀDB + N·zzᵀ/l_n + (M1 + M2)(rzᵀ + zrᵀ)/l_n². The axial force couples
 //! to bending through the rotation of the chords (large rotations, small strains), which
 //! is what makes the shallow V beam stiffen as it rises.
@@ -172,7 +172,7 @@ impl FrameModel {
     }
 
     /// Geometrically nonlinear (co-rotational) solution for a thermal field and an
-    /// external load P on the whole actuator opposing the motion [N].
+    /// external load P on the whole actuator opposing the motion \[N\].
     ///
     /// - `displacement`: the tip's y under P; `free_displacement`: the same with P = 0.
     /// - `stiffness`: the tangent stiffness dF/dy at the loaded state, ×2m.

@@ -21,7 +21,7 @@ pub enum FrameError {
     NonFiniteRise {
         /// Element index from the anchor.
         element: usize,
-        /// The rise [K].
+        /// The rise \[K\].
         value: f64,
     },
     /// The number of per-element rises does not match the mesh.

@@ -7,7 +7,7 @@ use etact_actuator::{Design, Shape};
 
 use crate::error::FrameError;
 
-/// Five-point Gauss–Legendre abscissae on [−1, 1] (exact for polynomials of degree 9).
+/// Five-point Gauss–Legendre abscissae on \[−1, 1\] (exact for polynomials of degree 9).
 const GAUSS_X: [f64; 5] = [
     -0.906_179_845_938_664,
     -0.538_469_310_105_683,
@@ -28,7 +28,7 @@ const GAUSS_W: [f64; 5] = [
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrameOptions {
     /// Number of Euler–Bernoulli elements in each straight segment of the beam, in
-    /// [1, 200] (the matrices are stored dense).
+    /// \[1, 200\] (the matrices are stored dense).
     /// Cubic elements are exact for end loads, so the linear solution does not depend on
     /// it; the co-rotational solution converges as it grows.
     pub elements_per_segment: usize,
@@ -95,11 +95,11 @@ impl FrameOptions {
 pub struct Element {
     /// Index of the beam segment it belongs to (0 at the anchor).
     pub segment: usize,
-    /// Arc position of its start [m].
+    /// Arc position of its start \[m\].
     pub s_start: f64,
-    /// Arc position of its end [m].
+    /// Arc position of its end \[m\].
     pub s_end: f64,
-    /// Undeformed length L_e [m].
+    /// Undeformed length L_e \[m\].
     pub length: f64,
     /// Direction cosine cos β0 of its axis with the span x.
     pub cos: f64,
@@ -110,21 +110,21 @@ pub struct Element {
 /// Temperature rise of the beam elements and of the shuttle, the thermal load of a frame.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrameField {
-    /// Mean rise ΔT_e of each element over its length [K], from the anchor.
+    /// Mean rise ΔT_e of each element over its length \[K\], from the anchor.
     pub element_rise: Vec<f64>,
-    /// Mean rise of the shuttle ΔT_s [K] (used only with the shuttle expansion).
+    /// Mean rise of the shuttle ΔT_s \[K\] (used only with the shuttle expansion).
     pub shuttle_mean_rise: f64,
 }
 
 /// Axial force and bending moments of one element.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ElementForces {
-    /// Axial force N [N], tension positive (constant along the element).
+    /// Axial force N \[N\], tension positive (constant along the element).
     pub axial: f64,
-    /// Bending moment at the element's start [N·m] (counter-clockwise positive on the
+    /// Bending moment at the element's start \[N·m\] (counter-clockwise positive on the
     /// face looking towards the shuttle).
     pub moment_start: f64,
-    /// Bending moment at the element's end [N·m], same convention.
+    /// Bending moment at the element's end \[N·m\], same convention.
     pub moment_end: f64,
 }
 
@@ -132,28 +132,28 @@ pub struct ElementForces {
 /// in parallel); internal forces are those of one beam.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrameResult {
-    /// Shuttle displacement y along the output direction under the load P [m].
+    /// Shuttle displacement y along the output direction under the load P \[m\].
     pub displacement: f64,
-    /// Free shuttle displacement y_free (P = 0) [m].
+    /// Free shuttle displacement y_free (P = 0) \[m\].
     pub free_displacement: f64,
-    /// Blocked force F_b [N]: the force on the shuttle held at y = 0 (no load).
+    /// Blocked force F_b \[N\]: the force on the shuttle held at y = 0 (no load).
     pub blocked_force: f64,
-    /// Output stiffness K = dF/dy of the whole actuator at the solved state [N/m]
+    /// Output stiffness K = dF/dy of the whole actuator at the solved state \[N/m\]
     /// (the tangent stiffness for the nonlinear solution).
     pub stiffness: f64,
-    /// External load P on the shuttle opposing the motion [N] (whole actuator).
+    /// External load P on the shuttle opposing the motion \[N\] (whole actuator).
     pub load: f64,
-    /// Imposed inward shift of each beam's shuttle end along the span [m] (0 without the
+    /// Imposed inward shift of each beam's shuttle end along the span \[m\] (0 without the
     /// shuttle expansion).
     pub shuttle_end_shift: f64,
-    /// Largest compressive axial force of one beam at the solved state [N] (compression
+    /// Largest compressive axial force of one beam at the solved state \[N\] (compression
     /// positive; negative if the whole beam is in tension).
     pub axial_force: f64,
-    /// Largest compressive axial force of one beam when blocked (y = 0) [N].
+    /// Largest compressive axial force of one beam when blocked (y = 0) \[N\].
     pub blocked_axial_force: f64,
-    /// Largest |M| of one beam at the solved state [N·m].
+    /// Largest |M| of one beam at the solved state \[N·m\].
     pub max_moment: f64,
-    /// Euler load of one beam as a clamped–guided column, P_cr = π²EI/Lb² [N].
+    /// Euler load of one beam as a clamped–guided column, P_cr = π²EI/Lb² \[N\].
     pub euler_load: f64,
     /// axial_force / P_cr at the solved state (> 1: beyond the Euler load).
     pub buckling_ratio: f64,
@@ -167,22 +167,22 @@ pub struct FrameResult {
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrameModel {
     pub(crate) options: FrameOptions,
-    /// Node coordinates (x along the span, y along the output direction) [m].
+    /// Node coordinates (x along the span, y along the output direction) \[m\].
     pub(crate) nodes: Vec<[f64; 2]>,
     pub(crate) elements: Vec<Element>,
-    /// E·A [N].
+    /// E·A \[N\].
     pub(crate) ea: f64,
-    /// E·I [N·m²].
+    /// E·I \[N·m²\].
     pub(crate) ei: f64,
-    /// α [1/K].
+    /// α \[1/K\].
     pub(crate) alpha: f64,
     /// Number of beams 2m.
     pub(crate) beams: f64,
-    /// Beam length Lb [m].
+    /// Beam length Lb \[m\].
     pub(crate) beam_length: f64,
-    /// Shuttle length Ls [m].
+    /// Shuttle length Ls \[m\].
     pub(crate) shuttle_length: f64,
-    /// External load P of the design [N].
+    /// External load P of the design \[N\].
     pub(crate) design_load: f64,
 }
 
@@ -263,17 +263,17 @@ impl FrameModel {
         &self.elements
     }
 
-    /// Node coordinates [m] (x along the span, y along the output direction).
+    /// Node coordinates \[m\] (x along the span, y along the output direction).
     pub fn nodes(&self) -> &[[f64; 2]] {
         &self.nodes
     }
 
-    /// External load P of the design (`drive.load_force`) [N].
+    /// External load P of the design (`drive.load_force`) \[N\].
     pub fn design_load(&self) -> f64 {
         self.design_load
     }
 
-    /// Euler load of one beam as a clamped–guided column [N].
+    /// Euler load of one beam as a clamped–guided column \[N\].
     ///
     /// A column clamped at one end and guided at the other (no rotation, free to sway
     /// across its axis) buckles in the half-wave w = (1 − cos(πs/L))/2, effective length
@@ -284,8 +284,8 @@ impl FrameModel {
     }
 
     /// Thermal field from a rise function of the arc position s from the anchor, ΔT(s)
-    /// [K], averaged over each element by 5-point Gauss–Legendre quadrature, and the
-    /// shuttle's mean rise [K].
+    /// \[K\], averaged over each element by 5-point Gauss–Legendre quadrature, and the
+    /// shuttle's mean rise \[K\].
     pub fn field(&self, rise: impl Fn(f64) -> f64, shuttle_mean_rise: f64) -> FrameField {
         let element_rise = self
             .elements
@@ -307,7 +307,7 @@ impl FrameModel {
         }
     }
 
-    /// A uniform rise ΔT of the beam [K] and a shuttle mean rise [K].
+    /// A uniform rise ΔT of the beam \[K\] and a shuttle mean rise \[K\].
     pub fn uniform_field(&self, rise: f64, shuttle_mean_rise: f64) -> FrameField {
         FrameField {
             element_rise: vec![rise; self.elements.len()],
@@ -316,7 +316,7 @@ impl FrameModel {
     }
 
     /// Inward shift of each beam's shuttle end along the span from the shuttle's own
-    /// expansion [m]: δs = α·ΔT_s·Ls/2 (0 if the option is off).
+    /// expansion \[m\]: δs = α·ΔT_s·Ls/2 (0 if the option is off).
     ///
     /// The shuttle lies on the current path between the two beam sets, its length Ls along
     /// the span x. Heated by ΔT_s on average, it grows by α·ΔT_s·Ls, symmetrically about
@@ -484,7 +484,7 @@ impl FrameModel {
     }
 
     /// Linear solution (small displacements, undeformed geometry) for a thermal field and
-    /// an external load P on the whole actuator, opposing the motion [N] (each beam
+    /// an external load P on the whole actuator, opposing the motion \[N\] (each beam
     /// carries P/(2m) at its tip, along −y).
     ///
     /// The free displacement, the stiffness and the blocked force are three separate

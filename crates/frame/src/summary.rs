@@ -22,20 +22,20 @@ pub enum FrameMechanics {
 pub struct FrameSummary {
     /// Which solution produced these numbers.
     pub mechanics: FrameMechanics,
-    /// Shuttle displacement y under the design's load P [m].
+    /// Shuttle displacement y under the design's load P \[m\].
     pub displacement_m: f64,
-    /// Blocked force of the whole actuator F_b [N].
+    /// Blocked force of the whole actuator F_b \[N\].
     pub blocked_force_n: f64,
-    /// Output stiffness of the whole actuator K [N/m] (tangent for the nonlinear case).
+    /// Output stiffness of the whole actuator K \[N/m\] (tangent for the nonlinear case).
     pub stiffness_n_per_m: f64,
-    /// Largest compressive axial force in one beam [N] (compression positive).
+    /// Largest compressive axial force in one beam \[N\] (compression positive).
     pub axial_force_n: f64,
     /// axial_force_n / (π²EI/Lb²), the clamped–guided Euler load; above 1 the beam is
     /// past its Euler load and the linear theory is not to be trusted.
     pub buckling_ratio: f64,
     /// Same ratio with the shuttle blocked (y = 0).
     pub blocked_buckling_ratio: f64,
-    /// Inward shift of each beam's shuttle end from the shuttle's expansion [m].
+    /// Inward shift of each beam's shuttle end from the shuttle's expansion \[m\].
     pub shuttle_end_shift_m: f64,
 }
 
@@ -55,9 +55,9 @@ impl FrameSummary {
     }
 }
 
-/// Frame mechanics of a design for a steady field: `beam_rise(s)` is the rise [K] at arc
-/// position s [m] from the anchor (e.g. `|s| steady.beam_rise(s)` of the analytic
-/// solver), `shuttle_mean_rise` the shuttle's mean rise [K] (used with
+/// Frame mechanics of a design for a steady field: `beam_rise(s)` is the rise \[K\] at arc
+/// position s \[m\] from the anchor (e.g. `|s| steady.beam_rise(s)` of the analytic
+/// solver), `shuttle_mean_rise` the shuttle's mean rise \[K\] (used with
 /// `options.shuttle_expansion`). The load is the design's `drive.load_force`.
 ///
 /// ```

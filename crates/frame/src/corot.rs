@@ -232,3 +232,59 @@ impl FrameModel {
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use etact_actuator::{Design, Params};
+    use nalgebra::DVector;
+
+    use crate::model::{FrameModel, FrameOptions};
+
+    /// The consistent tangent equals a central finite difference of the internal force
+    /// at a deformed, heated state (Z beam: all element orientations).
+    #[test]
+    fn tangent_matches_finite_difference() {
+        let design = Design::new(&Params::paper_z()).unwrap();
+        let frame = FrameModel::new(
+            &design,
+            &FrameOptions {
+                elements_per_segment: 2,
+                ..FrameOptions::default()
+            },
+        )
+        .unwrap();
+        let field = frame.uniform_field(150.0, 0.0);
+        let n = frame.dofs();
+        // A smooth deformed state of order 1 µm and 10 mrad.
+        let u = DVector::from_fn(n, |i, _| {
+            let node = (i / 3) as f64;
+            match i % 3 {
+                0 => -2e-8 * node,
+                1 => 1e-7 * node * node,
+                _ => 1e-3 * node,
+            }
+        });
+        let st = frame.corot_state(&u, &field, 1.0);
+        let mut worst = 0.0_f64;
+        for j in 0..n {
+            let h = if j % 3 == 2 { 1e-7 } else { 1e-12 };
+            let mut up = u.clone();
+            let mut um = u.clone();
+            up[j] += h;
+            um[j] -= h;
+            let fp = frame.corot_state(&up, &field, 1.0).force;
+            let fm = frame.corot_state(&um, &field, 1.0).force;
+            for i in 0..n {
+                let fd = (fp[i] - fm[i]) / (2.0 * h);
+                let a = st.tangent[(i, j)];
+                // Entries mix units (N/m, N, N·m): compare within each column.
+                let col = st.tangent.column(j).amax();
+                worst = worst.max((fd - a).abs() / col);
+            }
+        }
+        println!("worst column-relative tangent error {worst:e}");
+        // Central differences: truncation ~h², round-off ~ε·|f|/(h·|K|) relative to the
+        // column, ~1e-6 for these steps.
+        assert!(worst < 1e-5, "worst relative tangent error {worst:e}");
+    }
+}

@@ -119,3 +119,23 @@ fn paper_cases_nonlinear_beside_linear() {
         assert!(nll.displacement_m < nl.displacement_m);
     }
 }
+
+/// The nonlinear tangent stiffness is the slope of the load–displacement path:
+/// K_t ≈ −ΔP/Δy by central differences of the load.
+#[test]
+fn tangent_stiffness_is_load_displacement_slope() {
+    for shape in [Shape::V, Shape::Z] {
+        let d = design(shape, Medium::Vacuum);
+        let frame = FrameModel::new(&d, &options(8)).unwrap();
+        let field = frame.uniform_field(260.0, 0.0);
+        let p0 = 2e-5;
+        let dp = 1e-8;
+        let k = frame.solve_nonlinear(&field, p0).unwrap().stiffness;
+        let yp = frame.solve_nonlinear(&field, p0 + dp).unwrap().displacement;
+        let ym = frame.solve_nonlinear(&field, p0 - dp).unwrap().displacement;
+        let slope = -2.0 * dp / (yp - ym);
+        println!("{shape:?}: tangent K = {k:.6e} N/m, −ΔP/Δy = {slope:.6e} N/m");
+        // Central difference truncation ~(dp/p0)² plus the Newton tolerance over Δy.
+        assert!(rel(slope, k) < 1e-5, "{shape:?}: {slope} vs {k}");
+    }
+}

@@ -4,3 +4,4 @@ mod common;
 mod linear;
 mod nonlinear;
 mod options;
+mod random;

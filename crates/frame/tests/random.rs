@@ -1,0 +1,58 @@
+//! Invariants over random valid designs.
+
+use etact_actuator::{Design, Mechanics, Params, Shape};
+use etact_frame::{FrameModel, FrameOptions};
+use proptest::prelude::*;
+
+use crate::common::rel;
+
+fn random_design(shape: Shape, l0: f64, l2: f64, l3_frac: f64, h0: f64, b: f64) -> Design {
+    let mut p = match shape {
+        Shape::V => Params::paper_v(),
+        Shape::Z => Params::paper_z(),
+    };
+    let g = &mut p.geometry;
+    g.half_span = l0;
+    g.offset = l2;
+    g.beam_width = h0;
+    g.thickness = b;
+    if shape == Shape::Z {
+        g.z_shuttle_segment = Some(l3_frac * l0);
+    }
+    Design::new(&p).expect("random design in the valid range")
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Linear frame = closed form for any geometry and any per-segment rises, under load.
+    #[test]
+    fn linear_frame_equals_closed_form(
+        z in any::<bool>(),
+        l0 in 80e-6..400e-6_f64,
+        l2 in 1e-6..30e-6_f64,
+        l3_frac in 0.1..0.9_f64,
+        h0 in 1e-6..6e-6_f64,
+        b in 2e-6..30e-6_f64,
+        rises in proptest::collection::vec(0.0..500.0_f64, 3),
+        load_frac in 0.0..1.0_f64,
+        n in 1_usize..8,
+    ) {
+        let shape = if z { Shape::Z } else { Shape::V };
+        let d = random_design(shape, l0, l2, l3_frac, h0, b);
+        let mech = Mechanics::closed_form(&d);
+        let seg = &rises[..d.segments.len()];
+        let p = load_frac * mech.blocked_force(seg);
+        let frame = FrameModel::new(&d, &FrameOptions { elements_per_segment: n, ..FrameOptions::default() }).unwrap();
+        let mut field = frame.uniform_field(0.0, 0.0);
+        for (t, el) in field.element_rise.iter_mut().zip(frame.elements()) {
+            *t = seg[el.segment];
+        }
+        let r = frame.solve_linear(&field, p).unwrap();
+        let y = mech.free_displacement(seg) - p / mech.stiffness;
+        // Loose relative to round-off where y ≈ 0 (heavy load): compare to the free value.
+        prop_assert!((r.displacement - y).abs() < 1e-8 * mech.free_displacement(seg).abs().max(1e-30));
+        prop_assert!(rel(r.stiffness, mech.stiffness) < 1e-8);
+        prop_assert!(rel(r.blocked_force, mech.blocked_force(seg)) < 1e-8 || seg.iter().all(|&t| t == 0.0));
+    }
+}

@@ -228,7 +228,7 @@ impl FrameModel {
             load,
             shift,
             state.elements,
-            &blocked_state.elements,
+            blocked_state.elements,
         ))
     }
 }

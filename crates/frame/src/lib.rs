@@ -23,7 +23,8 @@
 //!   strains), Newton–Raphson with load stepping, the axial force coupling to bending.
 //! - Options: the shuttle's own thermal expansion at the beams' shuttle ends
 //!   ([`FrameModel::shuttle_end_shift`]); the compressive axial force and its ratio to
-//!   the clamped–guided Euler load π²EI/Lb² are in every [`FrameResult`].
+//!   the clamped–guided Euler load π²EI/Lb² are in every [`FrameResult`]; the frame's
+//!   own eigenvalue buckling ratio is [`FrameModel::frame_buckling_ratio`].
 //! - [`frame_summary`]: the numbers a report or command prints, for a design and its
 //!   steady field.
 //!
@@ -47,6 +48,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod buckling;
 mod corot;
 mod error;
 mod model;

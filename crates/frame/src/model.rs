@@ -161,6 +161,8 @@ pub struct FrameResult {
     pub blocked_buckling_ratio: f64,
     /// Internal forces of each element of one beam at the solved state, from the anchor.
     pub elements: Vec<ElementForces>,
+    /// Internal forces of each element of one beam with the shuttle blocked (y = 0).
+    pub blocked_elements: Vec<ElementForces>,
 }
 
 /// The frame model of one beam of a design.
@@ -382,7 +384,7 @@ impl FrameModel {
     }
 
     /// Transformation local = T·global of one element, with rows (u, v, φ) per node.
-    fn transform(el: &Element) -> Matrix6<f64> {
+    pub(crate) fn transform(el: &Element) -> Matrix6<f64> {
         let (c, s) = (el.cos, el.sin);
         let mut t = Matrix6::zeros();
         for k in [0, 3] {
@@ -527,7 +529,7 @@ impl FrameModel {
             load,
             shift,
             elements,
-            &blocked,
+            blocked,
         ))
     }
 
@@ -541,12 +543,12 @@ impl FrameModel {
         load: f64,
         shift: f64,
         elements: Vec<ElementForces>,
-        blocked: &[ElementForces],
+        blocked: Vec<ElementForces>,
     ) -> FrameResult {
         let compression =
             |f: &[ElementForces]| f.iter().map(|e| -e.axial).fold(f64::NEG_INFINITY, f64::max);
         let axial_force = compression(&elements);
-        let blocked_axial_force = compression(blocked);
+        let blocked_axial_force = compression(&blocked);
         let max_moment = elements
             .iter()
             .map(|e| e.moment_start.abs().max(e.moment_end.abs()))
@@ -566,6 +568,7 @@ impl FrameModel {
             buckling_ratio: axial_force / euler_load,
             blocked_buckling_ratio: blocked_axial_force / euler_load,
             elements,
+            blocked_elements: blocked,
         }
     }
 }

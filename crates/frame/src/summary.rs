@@ -35,13 +35,24 @@ pub struct FrameSummary {
     pub buckling_ratio: f64,
     /// Same ratio with the shuttle blocked (y = 0).
     pub blocked_buckling_ratio: f64,
+    /// Eigenvalue buckling ratio 1/λ_cr of the frame in its linear state (guided tip),
+    /// see [`FrameModel::frame_buckling_ratio`]; it sees the sway restraint the V
+    /// inclination gives and needs no column length.
+    pub frame_buckling_ratio: f64,
+    /// Same with the shuttle blocked (the beam then a clamped–clamped column).
+    pub blocked_frame_buckling_ratio: f64,
     /// Inward shift of each beam's shuttle end from the shuttle's expansion \[m\].
     pub shuttle_end_shift_m: f64,
 }
 
 impl FrameSummary {
-    /// Condenses a frame result.
-    pub fn from_result(mechanics: FrameMechanics, r: &FrameResult) -> Self {
+    /// Condenses a frame result and the two frame buckling ratios.
+    pub fn from_result(
+        mechanics: FrameMechanics,
+        r: &FrameResult,
+        frame_buckling_ratio: f64,
+        blocked_frame_buckling_ratio: f64,
+    ) -> Self {
         Self {
             mechanics,
             displacement_m: r.displacement,
@@ -51,6 +62,8 @@ impl FrameSummary {
             buckling_ratio: r.buckling_ratio,
             blocked_buckling_ratio: r.blocked_buckling_ratio,
             shuttle_end_shift_m: r.shuttle_end_shift,
+            frame_buckling_ratio,
+            blocked_frame_buckling_ratio,
         }
     }
 }
@@ -58,7 +71,8 @@ impl FrameSummary {
 /// Frame mechanics of a design for a steady field: `beam_rise(s)` is the rise \[K\] at arc
 /// position s \[m\] from the anchor (e.g. `|s| steady.beam_rise(s)` of the analytic
 /// solver), `shuttle_mean_rise` the shuttle's mean rise \[K\] (used with
-/// `options.shuttle_expansion`). The load is the design's `drive.load_force`.
+/// `options.shuttle_expansion`). The load is the design's `drive.load_force`. The
+/// frame buckling ratios are those of the linear state whichever the `mechanics`.
 ///
 /// ```
 /// use etact_actuator::{Design, Params};
@@ -83,5 +97,9 @@ pub fn frame_summary(
         FrameMechanics::Frame => model.solve_linear(&field, load)?,
         FrameMechanics::Nonlinear => model.solve_nonlinear(&field, load)?,
     };
-    Ok(FrameSummary::from_result(mechanics, &result))
+    let guided = model.frame_buckling_ratio(&field, load, false)?;
+    let blocked = model.frame_buckling_ratio(&field, 0.0, true)?;
+    Ok(FrameSummary::from_result(
+        mechanics, &result, guided, blocked,
+    ))
 }

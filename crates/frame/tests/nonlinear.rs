@@ -74,7 +74,8 @@ fn paper_cases_nonlinear_beside_linear() {
         let d = design(shape, medium);
         let model = steady(&d);
         let st = model.steady();
-        let opts = options(32);
+        // 16 elements: mesh error of the nonlinear y ≈ 1e-3 (see the convergence test).
+        let opts = options(16);
         let lin =
             frame_summary(&d, |s| st.beam_rise(s), 0.0, FrameMechanics::Frame, &opts).unwrap();
         let nl = frame_summary(
@@ -86,17 +87,21 @@ fn paper_cases_nonlinear_beside_linear() {
         )
         .unwrap();
         println!(
-            "{shape:?} {medium:?}: y linear {:.4e} m, nonlinear {:.4e} m ({:+.1} %); K {:.4e} vs {:.4e} N/m; N {:.3e} vs {:.3e} N; N/P_cr {:.3} vs {:.3} (blocked {:.3})",
+            "{shape:?} {medium:?}: y linear {:.4e} m, nonlinear {:.4e} m ({:+.1} %); K {:.4e} vs {:.4e} N/m; Fb {:.4e} vs {:.4e} N; N {:.3e} vs {:.3e} N; N/P_cr {:.3} vs {:.3} (blocked {:.3}); frame ratio {:.3} (blocked {:.3})",
             lin.displacement_m,
             nl.displacement_m,
             100.0 * (nl.displacement_m / lin.displacement_m - 1.0),
             lin.stiffness_n_per_m,
             nl.stiffness_n_per_m,
+            lin.blocked_force_n,
+            nl.blocked_force_n,
             lin.axial_force_n,
             nl.axial_force_n,
             lin.buckling_ratio,
             nl.buckling_ratio,
-            lin.blocked_buckling_ratio
+            lin.blocked_buckling_ratio,
+            lin.frame_buckling_ratio,
+            lin.blocked_frame_buckling_ratio
         );
         assert!(nl.displacement_m > 0.0 && nl.stiffness_n_per_m > 0.0);
         // With a load of half the linear blocked force the solution still converges and

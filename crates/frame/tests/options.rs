@@ -100,3 +100,55 @@ fn invalid_inputs_are_errors() {
         Err(FrameError::RiseCount { .. })
     ));
 }
+
+/// Eigenvalue buckling of the frame against the Euler loads: a nearly straight beam
+/// (L2 = L0·1e-5, so that sin²θ ≪ (h0/Lb)² and the axial stiffness does not restrain
+/// the sway) buckles at π²EI/Lb² guided and at 4π²EI/Lb² blocked
+/// (clamped–clamped); the paper's V and Z beams are reported beside the Euler ratio.
+#[test]
+fn frame_buckling_matches_euler_for_a_straight_beam() {
+    let mut p = etact_actuator::Params::paper_v();
+    p.geometry.offset = p.geometry.half_span * 1e-5;
+    let d = etact_actuator::Design::new(&p).unwrap();
+    for n in [8, 16, 32] {
+        let frame = FrameModel::new(
+            &d,
+            &FrameOptions {
+                elements_per_segment: n,
+                ..FrameOptions::default()
+            },
+        )
+        .unwrap();
+        let field = frame.uniform_field(100.0, 0.0);
+        let r = frame.solve_linear(&field, 0.0).unwrap();
+        let guided = frame.frame_buckling_ratio(&field, 0.0, false).unwrap();
+        let blocked = frame.frame_buckling_ratio(&field, 0.0, true).unwrap();
+        println!(
+            "straight, n = {n}: guided {guided:.6} vs Euler {:.6}; blocked {blocked:.6} vs {:.6}",
+            r.buckling_ratio,
+            r.blocked_buckling_ratio / 4.0
+        );
+        // The consistent geometric stiffness converges as h²·(…); 32 elements: < 1e-4.
+        // The inclination restrains the sway by a relative sin²θ/(h0/Lb)² ≈ 1e-6.
+        if n == 32 {
+            assert_relative_eq!(guided, r.buckling_ratio, max_relative = 1e-4);
+            assert_relative_eq!(blocked, r.blocked_buckling_ratio / 4.0, max_relative = 1e-4);
+        }
+    }
+    for shape in [Shape::V, Shape::Z] {
+        let d = design(shape, Medium::Vacuum);
+        let model = steady(&d);
+        let st = model.steady();
+        let frame = FrameModel::new(&d, &FrameOptions::default()).unwrap();
+        let field = frame.field(|s| st.beam_rise(s), 0.0);
+        let r = frame.solve_linear(&field, 0.0).unwrap();
+        let guided = frame.frame_buckling_ratio(&field, 0.0, false).unwrap();
+        let blocked = frame.frame_buckling_ratio(&field, 0.0, true).unwrap();
+        println!(
+            "{shape:?} steady: frame ratio {guided:.4} (Euler {:.4}); blocked {blocked:.4} (Euler/4 {:.4})",
+            r.buckling_ratio,
+            r.blocked_buckling_ratio / 4.0
+        );
+        assert!(guided > 0.0 && blocked > guided);
+    }
+}

@@ -28,6 +28,16 @@
 //! - [`frame_summary`]: the numbers a report or command prints, for a design and its
 //!   steady field.
 //!
+//! For the paper's Table 2 cases at the analytic steady state (vacuum; `tests/` prints
+//! these): the linear frame equals the closed form to ≤ 1e-10; the co-rotational
+//! displacement is 22 % (V) and 7 % (Z) below it, the tangent stiffness 3.0× (V) and
+//! 1.5× (Z) higher, because the rising beam steepens and sheds compression; the
+//! shuttle's expansion adds 26 % to the displacement of both; the V beam's axial force
+//! is 1.23 × π²EI/Lb², but the frame's eigenvalue ratio is only 0.31, because the
+//! inclined beam's axial stiffness restrains the sway; blocked, the V beam is at 1.53 ×
+//! its clamped–clamped critical load, so its linear blocked force is not reachable
+//! without lateral buckling.
+//!
 //! ```
 //! use etact_actuator::{Design, Mechanics, Params};
 //! use etact_frame::{FrameModel, FrameOptions};

@@ -1,0 +1,107 @@
+//! Reference problems shared by the benches, the study binary and the tests: the
+//! Fig. 5 cycle of a paper case with its closed-form answer.
+
+use etact_actuator::{Design, Medium, Params, Shape, ThermalSample, uniform_times};
+use etact_analytic::{AnalyticModel, AnalyticOptions};
+
+use crate::error::StudyError;
+
+/// Output times of the Fig. 5 cycle in the validation report: 1601 samples of
+/// 0–16 ms (10 µs apart), heating 0–8 ms, cooling 8–16 ms.
+pub const FIG5_SAMPLES: usize = 1601;
+
+/// Truncation tolerance of the closed-form reference \[K\]: the rigorous bound on the
+/// neglected tail of every series, a thousandth of the smallest error the study
+/// resolves (1e-6 K would already be far below every finite-volume error here).
+pub const REFERENCE_TOLERANCE: f64 = 1e-9;
+
+/// One Fig. 5 cycle: the design and the output times.
+#[derive(Debug, Clone)]
+pub struct Fig5Problem {
+    /// Short name, e.g. `V-vacuum`.
+    pub name: String,
+    /// The paper's Table 2 design in the chosen medium.
+    pub design: Design,
+    /// Output times \[s\], `samples` equally spaced over heating plus cooling.
+    pub times: Vec<f64>,
+}
+
+/// The Fig. 5 cycle of the paper's `shape` in `medium` at `samples` output times, and
+/// its closed-form answer at [`REFERENCE_TOLERANCE`] — the `(problem, expected)` pair
+/// that benches and tests share.
+///
+/// ```
+/// use etact_actuator::{Medium, Shape};
+/// let (problem, expected) = etact_benches::fig5_problem(Shape::V, Medium::Vacuum, 33)?;
+/// assert_eq!(problem.times.len(), expected.len());
+/// // Near steady state at 8 ms: the shuttle centre of the V case in vacuum is at 392.8 K.
+/// assert!((expected[16].shuttle_mid_rise - 392.8).abs() < 0.5);
+/// # Ok::<(), etact_benches::StudyError>(())
+/// ```
+pub fn fig5_problem(
+    shape: Shape,
+    medium: Medium,
+    samples: usize,
+) -> Result<(Fig5Problem, Vec<ThermalSample>), StudyError> {
+    let name = format!("{shape:?}-{medium:?}").to_lowercase();
+    let case = format!("{shape:?}, {medium:?}");
+    let params = Params::paper_case(shape, medium);
+    let design = Design::new(&params).map_err(|source| StudyError::Design {
+        case: case.clone(),
+        source,
+    })?;
+    let d = &params.drive;
+    let times = uniform_times(d.heating_time + d.cooling_time, samples);
+    let options = AnalyticOptions {
+        tolerance: REFERENCE_TOLERANCE,
+        ..AnalyticOptions::default()
+    };
+    let analytic_err = |source| StudyError::Analytic {
+        case: case.clone(),
+        source,
+    };
+    let expected = AnalyticModel::with_options(&design, options)
+        .map_err(analytic_err)?
+        .samples(&times)
+        .map_err(analytic_err)?;
+    Ok((
+        Fig5Problem {
+            name,
+            design,
+            times,
+        },
+        expected,
+    ))
+}
+
+/// The largest differences over a cycle of the two rises the study reports \[K\].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RiseError {
+    /// max_t |Δ beam-mean rise| \[K\].
+    pub beam_mean: f64,
+    /// max_t |Δ shuttle-centre rise| \[K\].
+    pub shuttle_mid: f64,
+}
+
+impl RiseError {
+    /// The largest differences between two sample sets at the same times.
+    pub fn between(a: &[ThermalSample], b: &[ThermalSample]) -> Self {
+        assert_eq!(a.len(), b.len(), "sample sets of different lengths");
+        a.iter().zip(b).fold(Self::default(), |e, (x, y)| Self {
+            beam_mean: e.beam_mean.max((x.beam_mean_rise - y.beam_mean_rise).abs()),
+            shuttle_mid: e
+                .shuttle_mid
+                .max((x.shuttle_mid_rise - y.shuttle_mid_rise).abs()),
+        })
+    }
+
+    /// The larger of the two \[K\].
+    pub fn max(&self) -> f64 {
+        self.beam_mean.max(self.shuttle_mid)
+    }
+
+    /// Both components strictly below their counterparts in `other`.
+    pub fn both_below(&self, other: &RiseError) -> bool {
+        self.beam_mean < other.beam_mean && self.shuttle_mid < other.shuttle_mid
+    }
+}

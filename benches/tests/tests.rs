@@ -1,0 +1,3 @@
+//! Integration tests of the benches crate, one binary with topic modules.
+
+mod work_precision;

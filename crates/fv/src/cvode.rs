@@ -1,5 +1,6 @@
 //! A small safe wrapper around SUNDIALS CVODE (BDF, Newton, band matrix and band linear
-//! solver, analytic tridiagonal Jacobian) for `θ' = J·θ + on·b`.
+//! solver, analytic tridiagonal Jacobian) for `θ' = J·θ + s(t)·b`, with s(t) a constant
+//! between re-initialisations or a sinusoid evaluated in the right-hand side.
 //!
 //! Every SUNDIALS object is owned by [`Integrator`] and freed in its `Drop`; callbacks
 //! never unwind into C (a panic is caught, recorded and reported as a failure flag);
@@ -11,13 +12,14 @@ use std::ffi::{c_int, c_long, c_void};
 use std::panic::{self, AssertUnwindSafe};
 use std::ptr;
 
+use etact_actuator::SineSchedule;
 use serde::Serialize;
 use sundials_sys as sun;
 
 use crate::error::FvError;
 use crate::grid::RateCoefficients;
 
-/// Work counters of CVODE, summed over the heating and cooling integrations.
+/// Work counters of CVODE, summed over the integrations between switches of the drive.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct SolverStats {
     /// Internal steps taken.
@@ -51,11 +53,29 @@ impl SolverStats {
     }
 }
 
+/// The heating scale s(t) of the current integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Source {
+    /// Constant s until the next re-initialisation.
+    Constant(f64),
+    /// s(t) = a0 + a1·sin(ωt) + a2·cos(2ωt), followed by step-size control alone.
+    Sine(SineSchedule),
+}
+
+impl Source {
+    fn at(&self, t: f64) -> f64 {
+        match self {
+            Source::Constant(s) => *s,
+            Source::Sine(s) => s.scale(t),
+        }
+    }
+}
+
 /// What the callbacks see.
 struct UserData {
     coef: RateCoefficients,
-    /// 1 while the voltage is on, 0 after.
-    on: Cell<f64>,
+    /// The heating scale.
+    source: Cell<Source>,
     /// Name of the callback that panicked, if one did.
     panicked: Cell<Option<&'static str>>,
     /// CVODE's last error message.
@@ -122,8 +142,8 @@ fn flag_name(flag: c_int) -> &'static str {
     }
 }
 
-/// θ' = J·θ + on·b.
-unsafe extern "C" fn rhs(_t: f64, y: sun::N_Vector, ydot: sun::N_Vector, ud: *mut c_void) -> c_int {
+/// θ' = J·θ + s(t)·b.
+unsafe extern "C" fn rhs(t: f64, y: sun::N_Vector, ydot: sun::N_Vector, ud: *mut c_void) -> c_int {
     // SAFETY: `ud` is the `UserData` installed by `Integrator::new`, alive while CVODE runs.
     let data = unsafe { &*(ud as *const UserData) };
     let r = panic::catch_unwind(AssertUnwindSafe(|| {
@@ -136,7 +156,7 @@ unsafe extern "C" fn rhs(_t: f64, y: sun::N_Vector, ydot: sun::N_Vector, ud: *mu
                 std::slice::from_raw_parts_mut(sun::N_VGetArrayPointer(ydot), n),
             )
         };
-        let on = data.on.get();
+        let on = data.source.get().at(t);
         if n == 1 {
             f[0] = c.diag[0] * y[0] + on * c.src[0];
             return;
@@ -224,12 +244,16 @@ unsafe extern "C" fn err_handler(
 }
 
 impl Integrator {
-    /// Sets up CVODE at t = 0 with θ = 0 and the voltage on.
-    pub fn new(coef: RateCoefficients, settings: Settings) -> Result<Self, FvError> {
+    /// Sets up CVODE at t = 0 with θ = 0 and the heating scale `source`.
+    pub fn new(
+        coef: RateCoefficients,
+        settings: Settings,
+        source: Source,
+    ) -> Result<Self, FvError> {
         let n = coef.diag.len();
         let data = Box::into_raw(Box::new(UserData {
             coef,
-            on: Cell::new(1.0),
+            source: Cell::new(source),
             panicked: Cell::new(None),
             message: RefCell::new(None),
         }));
@@ -390,12 +414,12 @@ impl Integrator {
         unsafe { std::slice::from_raw_parts(sun::N_VGetArrayPointer(self.y), self.n) }
     }
 
-    /// Restarts at `t0` \[s\] from the current state with the voltage factor `on`.
-    pub fn reinit(&mut self, t0: f64, on: f64) -> Result<(), FvError> {
+    /// Restarts at `t0` \[s\] from the current state with the heating scale `source`.
+    pub fn reinit(&mut self, t0: f64, source: Source) -> Result<(), FvError> {
         let s = self.phase_stats(t0)?;
         self.done.add(&s);
         // SAFETY: `data` is alive; CVODE is not running.
-        unsafe { (*self.data).on.set(on) };
+        unsafe { (*self.data).source.set(source) };
         // SAFETY: `mem` and `y` are live.
         let flag = unsafe { sun::CVodeReInit(self.mem, t0, self.y) };
         self.check("CVodeReInit", flag, t0)?;

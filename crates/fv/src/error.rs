@@ -24,6 +24,26 @@ pub enum FvError {
         /// What is wrong with it.
         why: &'static str,
     },
+    /// A heating schedule that cannot be followed.
+    #[error("heating schedule entry #{index} = {value:e} is invalid: {why}")]
+    InvalidSchedule {
+        /// Index of the offending switching time or coefficient.
+        index: usize,
+        /// The value given.
+        value: f64,
+        /// What is wrong with it.
+        why: &'static str,
+    },
+    /// A pulse-train parameter outside its valid range.
+    #[error("pulse train {field} = {value:e} is out of range: valid range is {range}")]
+    InvalidPulseTrain {
+        /// `"period"` or `"duty"`.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+        /// The valid range, with units.
+        range: &'static str,
+    },
     /// A SUNDIALS call returned a failure flag.
     #[error("SUNDIALS call {call} failed with flag {flag} ({name}) at t = {time:e} s{}", detail_suffix(.detail))]
     Sundials {

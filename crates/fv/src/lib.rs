@@ -65,9 +65,10 @@ mod error;
 mod exact;
 mod grid;
 mod options;
+mod plan;
 mod solver;
 
 pub use cvode::SolverStats;
 pub use error::FvError;
 pub use options::{DEFAULT_CELLS_PER_BEAM, FvOptions, MAX_CELLS_PER_BEAM, default_cells_per_beam};
-pub use solver::{EnergyBudget, FvSolver, SteadyState};
+pub use solver::{EnergyBudget, FvSolver, PeriodicState, SteadyState};

@@ -2,23 +2,43 @@
 
 use std::sync::OnceLock;
 
-use etact_actuator::{Design, Phase, Profile, ThermalSample};
+use etact_actuator::{Design, Phase, Profile, Schedule, ThermalSample};
 use serde::Serialize;
 
-use crate::cvode::{Integrator, Settings, SolverStats};
+use crate::cvode::{Integrator, Settings, SolverStats, Source};
 use crate::error::FvError;
 use crate::exact::Modes;
 use crate::grid::{Reduced, System};
 use crate::options::FvOptions;
+use crate::plan::Plan;
 
 /// Finite-volume model of one design: the grid, the semi-discrete system
-/// `C·θ' = −K·θ + s` and its two time integrations (CVODE, and exact by modes).
+/// `C·θ' = −K·θ + s(t)·s` and its two time integrations (CVODE, and exact by modes).
+///
+/// The heating scale s(t) = (U(t)/U_ref)² comes from a [`Schedule`]: the design's own
+/// (`drive.schedule()`, used by [`solve_cvode`](Self::solve_cvode),
+/// [`solve_exact`](Self::solve_exact) and the other methods without a schedule
+/// argument) or any other given to the `*_schedule` methods. Output times may lie
+/// beyond the schedule's end: a piecewise schedule then holds its last scale (0 after
+/// the cooling of a step or a pulse train), a sinusoid keeps oscillating.
 #[derive(Debug)]
 pub struct FvSolver {
     options: FvOptions,
     sys: System,
     heating_time: f64,
+    schedule: Schedule,
     modes: OnceLock<Result<Modes, FvError>>,
+}
+
+/// The periodic steady state of a pulse train: the state every period returns to once
+/// the heat stored by the earlier cycles has stopped growing.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PeriodicState {
+    /// At the end of the on-time, t = D·T (phase heating).
+    pub peak: ThermalSample,
+    /// At the end of the period, t = T (phase cooling, heating for D = 1); also the
+    /// state at the start of every period.
+    pub residual: ThermalSample,
 }
 
 /// The steady state of the semi-discrete system under the voltage, θ = K⁻¹·s.
@@ -37,7 +57,7 @@ pub struct SteadyState {
 pub struct EnergyBudget {
     /// Time \[s\].
     pub time: f64,
-    /// Joule power Σ s_i \[W\] (U²/R while heating, 0 after).
+    /// Joule power s(t)·Σ s_i \[W\] (U(t)²/R).
     pub joule_power: f64,
     /// Rate of change of the stored heat Σ C_i·θ'_i \[W\].
     pub storage_rate: f64,
@@ -68,6 +88,7 @@ impl FvSolver {
             options: options.clone(),
             sys,
             heating_time: design.params.drive.heating_time,
+            schedule: design.params.drive.schedule(),
             modes: OnceLock::new(),
         })
     }
@@ -87,14 +108,20 @@ impl FvSolver {
         self.sys.n_shuttle
     }
 
-    /// Heating time t_h \[s\]: the voltage is on for 0 ≤ t ≤ t_h.
+    /// Heating time t_h \[s\] of the design's step drive (`drive.heating_time`): for the
+    /// step the voltage is on for 0 ≤ t ≤ t_h. Not used by other waveforms.
     pub fn heating_time(&self) -> f64 {
         self.heating_time
     }
 
+    /// The design's heating schedule, `drive.schedule()`.
+    pub fn schedule(&self) -> &Schedule {
+        &self.schedule
+    }
+
     fn modes(&self) -> Result<&Modes, FvError> {
         self.modes
-            .get_or_init(|| Modes::new(&self.sys, self.heating_time))
+            .get_or_init(|| Modes::new(&self.sys))
             .as_ref()
             .map_err(Clone::clone)
     }
@@ -105,7 +132,7 @@ impl FvSolver {
         Ok(self.modes()?.eigenvalues().to_vec())
     }
 
-    fn sample(&self, t: f64, theta: &[f64]) -> ThermalSample {
+    fn sample(&self, t: f64, phase: Phase, theta: &[f64]) -> ThermalSample {
         let Reduced {
             beam_mean,
             shuttle_mid,
@@ -114,7 +141,7 @@ impl FvSolver {
         } = self.sys.reduce(theta);
         ThermalSample {
             time: t,
-            phase: Phase::at(t, self.heating_time),
+            phase,
             beam_mean_rise: beam_mean,
             shuttle_mid_rise: shuttle_mid,
             max_rise: max,
@@ -131,14 +158,24 @@ impl FvSolver {
         }
     }
 
-    /// Integrates with CVODE and hands the field at each time to `visit`.
+    /// Integrates with CVODE under `schedule` and hands the field at each time to
+    /// `visit`. A piecewise schedule is integrated interval by interval: CVODE stops
+    /// exactly at each switch (CVodeSetStopTime) and restarts there with the new
+    /// constant source (CVodeReInit); a sinusoid is one integration with the source
+    /// evaluated in the right-hand side, resolved by step-size control alone.
     fn run_cvode(
         &self,
+        schedule: &Schedule,
         times: &[f64],
         mut visit: impl FnMut(f64, &[f64]),
     ) -> Result<SolverStats, FvError> {
         check_times(times)?;
+        let plan = Plan::new(schedule)?;
         let o = &self.options;
+        let first = match &plan {
+            Plan::Piecewise { scale, .. } => Source::Constant(scale[0]),
+            Plan::Sine(s) => Source::Sine(*s),
+        };
         let mut integ = Integrator::new(
             self.sys.rate_coefficients(),
             Settings {
@@ -148,22 +185,32 @@ impl FvSolver {
                 max_order: o.max_order,
                 initial_step: o.initial_step,
             },
+            first,
         )?;
-        let th = self.heating_time;
         let t_last = times.last().copied().unwrap_or(0.0);
+        let none: &[f64] = &[];
+        let (starts, scale) = match &plan {
+            Plan::Piecewise { starts, scale } => (starts.as_slice(), scale.as_slice()),
+            Plan::Sine(_) => (none, none),
+        };
+        // End of the current constant interval k (∞ for the last and for a sinusoid).
+        let mut k = 0;
+        let end_of = |k: usize| starts.get(k + 1).copied().unwrap_or(f64::INFINITY);
+        let mut end = end_of(k);
         if t_last > 0.0 {
-            integ.set_stop_time(t_last.min(th))?;
+            integ.set_stop_time(t_last.min(end))?;
         }
         let mut now = 0.0;
-        let mut cooling = false;
         for &t in times {
-            if t > th && !cooling {
-                if now < th {
-                    now = integ.advance(th)?;
+            while t > end {
+                if now < end {
+                    integ.advance(end)?;
                 }
-                integ.reinit(th, 0.0)?;
-                integ.set_stop_time(t_last)?;
-                cooling = true;
+                k += 1;
+                integ.reinit(end, Source::Constant(scale[k]))?;
+                now = end;
+                end = end_of(k);
+                integ.set_stop_time(t_last.min(end))?;
             }
             if t > now {
                 now = integ.advance(t)?;
@@ -173,80 +220,187 @@ impl FvSolver {
         integ.stats()
     }
 
-    /// Evaluates the exact semi-discrete solution at each time into `visit`.
-    fn run_exact(&self, times: &[f64], mut visit: impl FnMut(f64, &[f64])) -> Result<(), FvError> {
+    /// Evaluates the exact semi-discrete solution under `schedule` at each time into
+    /// `visit`, carrying the modal state from switch to switch.
+    fn run_exact(
+        &self,
+        schedule: &Schedule,
+        times: &[f64],
+        mut visit: impl FnMut(f64, &[f64]),
+    ) -> Result<(), FvError> {
         check_times(times)?;
+        let plan = Plan::new(schedule)?;
         let modes = self.modes()?;
+        let mut walker = modes.walker(&plan);
         let mut theta = vec![0.0; self.sys.len()];
         for &t in times {
-            modes.field(t, &mut theta);
+            walker.field(t, &mut theta);
             visit(t, &theta);
         }
         Ok(())
     }
 
-    /// The outputs at `times` \[s\] (from the start of heating, non-decreasing, ≥ 0),
-    /// integrated by CVODE (BDF, Newton, band solver, analytic Jacobian) with the
-    /// options' rtol and atol \[K\], stopping exactly at the switch t_h and restarting
-    /// there. Also returns CVODE's counters.
+    /// The outputs at `times` \[s\] (from the start of heating, non-decreasing, ≥ 0)
+    /// under the design's own drive, integrated by CVODE (BDF, Newton, band solver,
+    /// analytic Jacobian) with the options' rtol and atol \[K\], stopping exactly at
+    /// every switch of the drive and restarting there. Also returns CVODE's counters.
     pub fn solve_cvode(&self, times: &[f64]) -> Result<(Vec<ThermalSample>, SolverStats), FvError> {
+        self.solve_cvode_schedule(&self.schedule, times)
+    }
+
+    /// The outputs at `times` \[s\] under the heating schedule `schedule`, integrated
+    /// by CVODE: piecewise schedules stop exactly at every switching time and restart
+    /// with the new source; sinusoids are followed by step-size control. The phase of
+    /// each sample is `schedule.phase(t)`.
+    pub fn solve_cvode_schedule(
+        &self,
+        schedule: &Schedule,
+        times: &[f64],
+    ) -> Result<(Vec<ThermalSample>, SolverStats), FvError> {
         let mut out = Vec::with_capacity(times.len());
-        let stats = self.run_cvode(times, |t, th| out.push(self.sample(t, th)))?;
+        let stats = self.run_cvode(schedule, times, |t, th| {
+            out.push(self.sample(t, schedule.phase(t), th))
+        })?;
         Ok((out, stats))
     }
 
-    /// The fields over the whole actuator at `times` \[s\], integrated by CVODE.
+    /// The fields over the whole actuator at `times` \[s\] under the design's drive,
+    /// integrated by CVODE.
     pub fn profiles_cvode(&self, times: &[f64]) -> Result<(Vec<Profile>, SolverStats), FvError> {
+        self.profiles_cvode_schedule(&self.schedule, times)
+    }
+
+    /// The fields over the whole actuator at `times` \[s\] under `schedule`,
+    /// integrated by CVODE.
+    pub fn profiles_cvode_schedule(
+        &self,
+        schedule: &Schedule,
+        times: &[f64],
+    ) -> Result<(Vec<Profile>, SolverStats), FvError> {
         let mut out = Vec::with_capacity(times.len());
-        let stats = self.run_cvode(times, |t, th| out.push(self.profile_of(t, th)))?;
+        let stats = self.run_cvode(schedule, times, |t, th| out.push(self.profile_of(t, th)))?;
         Ok((out, stats))
     }
 
-    /// The outputs at `times` \[s\] from the exact-in-time solution of the semi-discrete
-    /// system (no time-integration error).
+    /// The outputs at `times` \[s\] under the design's drive from the exact-in-time
+    /// solution of the semi-discrete system (no time-integration error).
     pub fn solve_exact(&self, times: &[f64]) -> Result<Vec<ThermalSample>, FvError> {
+        self.solve_exact_schedule(&self.schedule, times)
+    }
+
+    /// The outputs at `times` \[s\] under `schedule`, exact in time: piecewise-constant
+    /// heating by exponential updates of each mode from switch to switch, a sinusoid in
+    /// closed form per mode. The phase of each sample is `schedule.phase(t)`.
+    pub fn solve_exact_schedule(
+        &self,
+        schedule: &Schedule,
+        times: &[f64],
+    ) -> Result<Vec<ThermalSample>, FvError> {
         let mut out = Vec::with_capacity(times.len());
-        self.run_exact(times, |t, th| out.push(self.sample(t, th)))?;
+        self.run_exact(schedule, times, |t, th| {
+            out.push(self.sample(t, schedule.phase(t), th))
+        })?;
         Ok(out)
     }
 
-    /// The fields over the whole actuator at `times` \[s\], exact in time.
+    /// The fields over the whole actuator at `times` \[s\] under the design's drive,
+    /// exact in time.
     pub fn profiles_exact(&self, times: &[f64]) -> Result<Vec<Profile>, FvError> {
+        self.profiles_exact_schedule(&self.schedule, times)
+    }
+
+    /// The fields over the whole actuator at `times` \[s\] under `schedule`, exact in
+    /// time.
+    pub fn profiles_exact_schedule(
+        &self,
+        schedule: &Schedule,
+        times: &[f64],
+    ) -> Result<Vec<Profile>, FvError> {
         let mut out = Vec::with_capacity(times.len());
-        self.run_exact(times, |t, th| out.push(self.profile_of(t, th)))?;
+        self.run_exact(schedule, times, |t, th| out.push(self.profile_of(t, th)))?;
         Ok(out)
     }
 
-    /// The field over the whole actuator at time `t` \[s\], exact in time: positions are
-    /// the left anchor, the cell centres and the right anchor.
+    /// The field over the whole actuator at time `t` \[s\] under the design's drive,
+    /// exact in time: positions are the left anchor, the cell centres and the right
+    /// anchor.
     pub fn profile(&self, t: f64) -> Result<Profile, FvError> {
         Ok(self.profiles_exact(&[t])?.remove(0))
+    }
+
+    /// The periodic steady state of a pulse train at the reference voltage
+    /// (`drive.voltage` for D·T of every period T), directly from the discrete modes:
+    /// the modal state at the start of a period is the sum of the geometric series of
+    /// the contributions of all earlier cycles,
+    /// `y_n = a_n·(1 − e^{−λ_n DT})·e^{−λ_n (1−D)T}/(1 − e^{−λ_n T})`.
+    ///
+    /// `period` T \[s\] must be finite and > 0, `duty` D in (0, 1].
+    pub fn periodic(&self, period: f64, duty: f64) -> Result<PeriodicState, FvError> {
+        if !(period.is_finite() && period > 0.0) {
+            return Err(FvError::InvalidPulseTrain {
+                field: "period",
+                value: period,
+                range: "(0, ∞) s",
+            });
+        }
+        if !(duty.is_finite() && duty > 0.0 && duty <= 1.0) {
+            return Err(FvError::InvalidPulseTrain {
+                field: "duty",
+                value: duty,
+                range: "(0, 1]",
+            });
+        }
+        let modes = self.modes()?;
+        let n = self.sys.len();
+        let (mut peak, mut residual) = (vec![0.0; n], vec![0.0; n]);
+        modes.periodic(period, duty, &mut peak, &mut residual);
+        let off = if duty < 1.0 {
+            Phase::Cooling
+        } else {
+            Phase::Heating
+        };
+        Ok(PeriodicState {
+            peak: self.sample(duty * period, Phase::Heating, &peak),
+            residual: self.sample(period, off, &residual),
+        })
     }
 
     /// The steady state under the voltage, θ = K⁻¹·s, by a direct tridiagonal solve.
     pub fn steady_state(&self) -> SteadyState {
         let theta = self.sys.steady();
-        let mut sample = self.sample(f64::INFINITY, &theta);
-        sample.phase = Phase::Heating;
+        let sample = self.sample(f64::INFINITY, Phase::Heating, &theta);
         SteadyState {
             sample,
             profile: self.profile_of(f64::INFINITY, &theta),
         }
     }
 
-    /// The power balance of the exact semi-discrete solution at time `t` \[s\], θ' taken
-    /// from the modal form.
+    /// The power balance of the exact semi-discrete solution under the design's drive
+    /// at time `t` \[s\], θ' taken from the modal form.
     pub fn energy_budget(&self, t: f64) -> Result<EnergyBudget, FvError> {
+        self.energy_budget_schedule(&self.schedule, t)
+    }
+
+    /// The power balance of the exact semi-discrete solution under `schedule` at time
+    /// `t` \[s\]; at a switching time, the interval that ends there (θ' and the Joule
+    /// power are left limits).
+    pub fn energy_budget_schedule(
+        &self,
+        schedule: &Schedule,
+        t: f64,
+    ) -> Result<EnergyBudget, FvError> {
         check_times(&[t])?;
+        let plan = Plan::new(schedule)?;
         let modes = self.modes()?;
+        let mut walker = modes.walker(&plan);
         let n = self.sys.len();
         let mut theta = vec![0.0; n];
         let mut rate = vec![0.0; n];
-        modes.field(t, &mut theta);
-        modes.rate(t, &mut rate);
+        walker.field(t, &mut theta);
+        walker.rate(t, &mut rate);
+        let on = walker.scale(t);
         let s = &self.sys;
         let f = s.mirror_factor();
-        let on = if t <= self.heating_time { 1.0 } else { 0.0 };
         let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
         Ok(EnergyBudget {
             time: t,

@@ -22,18 +22,22 @@
 //! ```
 
 mod design;
+mod drive;
 mod error;
 mod mechanics;
 mod params;
+mod periodic;
 mod response;
 
 pub use design::{BeamSegment, Design, MAX_SEGMENTS, PAPER_S0, shape_factor};
+pub use drive::{MAX_SWITCHES, PiecewiseSchedule, Schedule, SineSchedule, Waveform};
 pub use error::ParamError;
 pub use mechanics::{Mechanics, ZCompliance};
 pub use params::{
     Drive, Environment, Geometry, MAX_LENGTH, Material, Medium, PAPER_TABLE2_V_JSON,
     PAPER_TABLE2_Z_JSON, Params, Shape, ShapeFactorModel, apply_override,
 };
+pub use periodic::{CycleRow, cycle_times, max_frequency};
 pub use response::{
     CONSTANT_PROPERTY_RISE_LIMIT_K, Phase, Profile, SILICON_MELTING_POINT_K, SteadySummary,
     Summary, ThermalSample, Trajectory, uniform_times, validity_warnings,

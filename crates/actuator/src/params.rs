@@ -115,6 +115,9 @@ pub struct Drive {
     /// External load P \[N\] on the shuttle, opposing its motion (eqs. 42–45). Default 0.
     #[serde(default)]
     pub load_force: f64,
+    /// Voltage waveform; absent, the heating step of `heating_time` then cooling.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub waveform: Option<crate::drive::Waveform>,
 }
 
 /// A complete parameter set.
@@ -274,7 +277,7 @@ impl Params {
                 "a finite force in N",
             ));
         }
-        Ok(())
+        d.validate_waveform()
     }
 }
 

@@ -18,10 +18,12 @@
 //! is within the stated tolerance of the converged series: `|c_n X_n(x)| ≤ B/λ_n³` for
 //! every x and `λ_n > (n−1)π/(Lb + a)`.
 
+use std::cell::Cell;
 use std::f64::consts::PI;
 
 use etact_actuator::{
-    Design, MAX_SEGMENTS, Mechanics, Phase, Profile, SteadySummary, Summary, ThermalSample,
+    Design, MAX_SEGMENTS, Mechanics, Phase, Profile, Schedule, SteadySummary, Summary,
+    ThermalSample,
 };
 
 use crate::error::AnalyticError;
@@ -171,7 +173,16 @@ pub struct AnalyticModel {
     steady_mean: f64,
     steady_centre: f64,
     /// Largest tail bound of any output so far, where `max_modes` capped the series [K].
-    truncation_excess: f64,
+    truncation_excess: Cell<f64>,
+}
+
+/// Periodic steady state of a pulse train.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PeriodicState {
+    /// State at the end of the on-time (time = D·T).
+    pub peak: ThermalSample,
+    /// State at the end of the period, just before the next pulse (time = T).
+    pub residual: ThermalSample,
 }
 
 /// Output of a step response at one delay: rises of the reduced quantities.
@@ -213,7 +224,7 @@ impl AnalyticModel {
             thresholds: Vec::new(),
             steady_segments,
             design: design.clone(),
-            truncation_excess: 0.0,
+            truncation_excess: Cell::new(0.0),
         };
         model.extend_to(MIN_MODES);
         Ok(model)
@@ -247,7 +258,7 @@ impl AnalyticModel {
     /// Largest tail bound \[K\] of any output computed so far where the series was cut at
     /// `max_modes` before reaching the tolerance; 0 when every output met the tolerance.
     pub fn truncation_excess(&self) -> f64 {
-        self.truncation_excess
+        self.truncation_excess.get()
     }
 
     /// Number of modes computed so far.
@@ -340,37 +351,189 @@ impl AnalyticModel {
         let (b, rate) = self.tail.at(n);
         let bound = b * (-rate * tau).exp();
         if bound > 0.5 * self.options.tolerance {
-            self.truncation_excess = self.truncation_excess.max(bound);
+            let cell = &self.truncation_excess;
+            cell.set(cell.get().max(bound));
         }
     }
 
-    /// Coefficient weights d_n of the rise at time t and the steady-state weight, for
-    /// the heating step followed by cooling at t_h: `S(t) − S(t − t_h)`.
-    fn weights(&mut self, t: f64, buf: &mut Vec<f64>) -> f64 {
-        let th = self.design.params.drive.heating_time;
-        buf.clear();
-        if t <= 0.0 {
-            return 0.0;
+    /// Terms needed at delay τ for a tail below `tol`, extending the modes if needed
+    /// (capped at `max_modes`), and the thresholds table for that tolerance.
+    fn ensure_for(&mut self, tau: f64, tol: f64) {
+        let mut want = self.terms.len();
+        while want < self.options.max_modes && self.tail.threshold(want, tol) > tau {
+            want = (want * 2).min(self.options.max_modes);
         }
-        let n1 = self.terms_for(t);
-        self.note_truncation(n1, t);
-        let delayed = t - th;
-        let n2 = if delayed > 0.0 {
-            let n2 = self.terms_for(delayed);
-            self.note_truncation(n2, delayed);
-            n2
-        } else {
-            0
-        };
-        let n = n1.max(n2);
-        buf.extend(self.terms[..n].iter().enumerate().map(|(i, term)| {
-            let mut w = if i < n1 { (-term.mu * t).exp() } else { 0.0 };
-            if i < n2 {
-                w -= (-term.mu * delayed).exp();
+        self.extend_to(want);
+    }
+
+    fn thresholds_for(&self, tol: f64) -> Vec<f64> {
+        (1..=self.terms.len())
+            .map(|n| self.tail.threshold(n, tol))
+            .collect()
+    }
+
+    /// Streams the modal weights of every requested time, in ascending time order:
+    /// `visit(index, steady_weight, weights)` with the rise
+    /// `u = steady_weight·ŵ + Σ_n weights[n]·c_n·X_n`.
+    ///
+    /// Piecewise-constant heating: u = Σ_j Δs_j·S(t − t_j) over the switches before t, so
+    /// `weights[n] = Σ_j Δs_j e^{−μ_n(t − t_j)}`, kept as a state updated by one
+    /// exponential per mode at each switch (never re-summed from t = 0); a switch exactly
+    /// at t contributes S(0) = 0. Its tail is bounded by Σ_j |Δs_j| times the step's tail
+    /// at the delay since the last switch.
+    ///
+    /// Sinusoid: with b_n = a_n + c_n s(t), `b_n' = −μ_n b_n + c_n s'(t)`, integrated in
+    /// closed form for the harmonics of s; u = s(t)·ŵ + Σ b_n X_n.
+    fn stream_weights(
+        &mut self,
+        schedule: &Schedule,
+        times: &[f64],
+        mut visit: impl FnMut(&Self, usize, f64, &[f64]),
+    ) -> Result<(), AnalyticError> {
+        for &t in times {
+            if !(t.is_finite() && t >= 0.0) {
+                return Err(AnalyticError::InvalidTime { time: t });
             }
-            w
-        }));
-        if delayed > 0.0 { 0.0 } else { 1.0 }
+        }
+        let mut order: Vec<usize> = (0..times.len()).collect();
+        order.sort_by(|&a, &b| times[a].total_cmp(&times[b]));
+        let tol = self.options.tolerance;
+        let mut w = Vec::new();
+        match schedule {
+            Schedule::Piecewise(p) => {
+                let mut sw_t = Vec::with_capacity(p.times.len());
+                let mut sw_ds = Vec::with_capacity(p.times.len());
+                let mut prev = 0.0;
+                for (&t, &sc) in p.times.iter().zip(&p.scale) {
+                    if sc != prev {
+                        sw_t.push(t);
+                        sw_ds.push(sc - prev);
+                        prev = sc;
+                    }
+                }
+                let variation: f64 = sw_ds.iter().map(|d| d.abs()).sum();
+                let tol_eff = 0.5 * tol / variation.max(1.0);
+                // A switch less than tau_eps before t is taken as not yet made: the rise
+                // rate of a step never exceeds q_max/(ρCp) (its time derivative solves the
+                // heat equation from that initial value), so this changes the result by
+                // at most a quarter of the tolerance, and spares the series the
+                // near-zero delays that rounding of times would otherwise create.
+                let d = &self.design;
+                let rate_max = d.q_beam.max(d.q_shuttle) / d.heat_capacity;
+                let tau_eps = 0.25 * tol / (variation.max(1.0) * rate_max);
+                let shortest = times
+                    .iter()
+                    .filter_map(|&t| {
+                        let k = sw_t.partition_point(|&ts| ts < t - tau_eps);
+                        (k > 0).then(|| t - sw_t[k - 1])
+                    })
+                    .filter(|&tau| tau > 0.0)
+                    .fold(f64::INFINITY, f64::min);
+                if shortest.is_finite() {
+                    self.ensure_for(shortest, tol_eff);
+                }
+                let table = self.thresholds_for(tol_eff);
+                let modes = self.terms.len();
+                let mut state = vec![0.0; modes];
+                let (mut k, mut t_prev, mut steady) = (0usize, 0.0, 0.0);
+                for &i in &order {
+                    let t = times[i];
+                    while k < sw_t.len() && sw_t[k] < t - tau_eps {
+                        if k > 0 {
+                            let dt = sw_t[k] - t_prev;
+                            for (v, term) in state.iter_mut().zip(&self.terms) {
+                                *v *= (-term.mu * dt).exp();
+                            }
+                        }
+                        for v in state.iter_mut() {
+                            *v += sw_ds[k];
+                        }
+                        steady += sw_ds[k];
+                        t_prev = sw_t[k];
+                        k += 1;
+                    }
+                    w.clear();
+                    if k > 0 {
+                        let tau = t - t_prev;
+                        let n = (table.partition_point(|&th| th > tau) + 1).min(modes);
+                        self.note_bound(n, tau, variation, tol_eff);
+                        w.extend(
+                            self.terms[..n]
+                                .iter()
+                                .zip(&state)
+                                .map(|(term, v)| v * (-term.mu * tau).exp()),
+                        );
+                    }
+                    visit(self, i, steady, &w);
+                }
+            }
+            Schedule::Sine(sine) => {
+                let s0 = sine.scale(0.0);
+                // Quasi-static part: |c_n X_n|·|s'|/μ_n ≤ (B/λ_n³)·S'/(k̂λ_n²), summed
+                // over n > N below a quarter of the tolerance.
+                let qs = |model: &Self, n: usize| {
+                    let (b, _) = model.tail.at(n);
+                    let lam = n as f64 * PI / model.tail.len;
+                    b * sine.max_rate() / (model.design.diffusivity * lam * lam)
+                };
+                let mut n_qs = MIN_MODES;
+                while n_qs < self.options.max_modes && qs(self, n_qs) > 0.25 * tol {
+                    n_qs = (n_qs * 2).min(self.options.max_modes);
+                }
+                self.extend_to(n_qs);
+                let tol_eff = 0.25 * tol / s0.abs().max(1e-300);
+                let shortest = times
+                    .iter()
+                    .copied()
+                    .filter(|&t| t > 0.0)
+                    .fold(f64::INFINITY, f64::min);
+                if shortest.is_finite() && s0 != 0.0 {
+                    self.ensure_for(shortest, tol_eff);
+                }
+                let table = self.thresholds_for(tol_eff);
+                let modes = self.terms.len();
+                let (om, a1, a2) = (sine.omega, sine.a1, sine.a2);
+                for &i in &order {
+                    let t = times[i];
+                    w.clear();
+                    if t > 0.0 {
+                        let n_tr = if s0 == 0.0 {
+                            0
+                        } else {
+                            (table.partition_point(|&th| th > t) + 1).min(modes)
+                        };
+                        let n = n_tr.max(n_qs.min(modes));
+                        w.extend(self.terms[..n].iter().map(|term| {
+                            let mu = term.mu;
+                            let e = (-mu * t).exp();
+                            let cos_int = |nu: f64| {
+                                (mu * (nu * t).cos() + nu * (nu * t).sin() - mu * e)
+                                    / (mu * mu + nu * nu)
+                            };
+                            let sin_int = |nu: f64| {
+                                (mu * (nu * t).sin() - nu * (nu * t).cos() + nu * e)
+                                    / (mu * mu + nu * nu)
+                            };
+                            s0 * e + a1 * om * cos_int(om) - 2.0 * a2 * om * sin_int(2.0 * om)
+                        }));
+                        visit(self, i, sine.scale(t), &w);
+                    } else {
+                        visit(self, i, 0.0, &w);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn note_bound(&self, n: usize, tau: f64, factor: f64, tol: f64) {
+        let (b, rate) = self.tail.at(n);
+        let bound = b * (-rate * tau).exp();
+        if bound > tol {
+            let excess = factor * bound;
+            let cell = &self.truncation_excess;
+            cell.set(cell.get().max(excess));
+        }
     }
 
     fn reduced(&self, steady_weight: f64, w: &[f64]) -> Reduced {
@@ -442,67 +605,128 @@ impl AnalyticModel {
                 .sum::<f64>()
     }
 
-    /// Thermal samples at the given times \[s\] from the start of heating (heating for
+    /// Thermal samples at the given times \[s\] from the start of the drive, for the
+    /// design's own drive (`drive.waveform`; by default heating for
     /// `drive.heating_time`, then cooling).
     pub fn samples(&mut self, times: &[f64]) -> Result<Vec<ThermalSample>, AnalyticError> {
-        for &t in times {
-            if !(t.is_finite() && t >= 0.0) {
-                return Err(AnalyticError::InvalidTime { time: t });
-            }
-        }
-        let th = self.design.params.drive.heating_time;
-        // Extend once for the shortest delay so the node table covers every sample.
-        let shortest = times
-            .iter()
-            .flat_map(|&t| [t, t - th])
-            .filter(|&tau| tau > 0.0)
-            .fold(f64::INFINITY, f64::min);
-        if shortest.is_finite() {
-            self.terms_for(shortest);
-        }
-        let nodes = NodeTable::new(self);
-        let mut w = Vec::new();
+        let schedule = self.design.params.drive.schedule();
+        self.samples_with(&schedule, times)
+    }
+
+    /// Thermal samples at the given times \[s\] for any heating schedule (relative to
+    /// the design's heating at `drive.voltage`).
+    pub fn samples_with(
+        &mut self,
+        schedule: &Schedule,
+        times: &[f64],
+    ) -> Result<Vec<ThermalSample>, AnalyticError> {
+        let mut out = vec![None; times.len()];
+        let mut nodes: Option<NodeTable> = None;
         let mut field = Vec::new();
-        let mut out = Vec::with_capacity(times.len());
-        for &t in times {
-            let sw = self.weights(t, &mut w);
-            let red = self.reduced(sw, &w);
-            let max_rise = nodes.max_rise(self, sw, &w, &mut field);
-            out.push(ThermalSample {
+        self.stream_weights(schedule, times, |model, i, sw, w| {
+            let table = nodes.get_or_insert_with(|| NodeTable::new(model));
+            let red = model.reduced(sw, w);
+            let max_rise = table.max_rise(model, sw, w, &mut field);
+            let t = times[i];
+            out[i] = Some(ThermalSample {
                 time: t,
-                phase: Phase::at(t, th),
+                phase: schedule.phase(t),
                 beam_mean_rise: red.mean,
                 shuttle_mid_rise: red.centre,
                 max_rise,
                 segment_rise: red.segments,
             });
-        }
-        Ok(out)
+        })?;
+        Ok(out
+            .into_iter()
+            .map(|s| s.expect("every time visited"))
+            .collect())
     }
 
-    /// The rise along the whole actuator at time t \[s\], at `points` equally spaced
-    /// positions from anchor to anchor.
+    /// The rise along the whole actuator at time t \[s\] of the design's drive, at
+    /// `points` equally spaced positions from anchor to anchor.
     pub fn profile(&mut self, t: f64, points: usize) -> Result<Profile, AnalyticError> {
-        if !(t.is_finite() && t >= 0.0) {
-            return Err(AnalyticError::InvalidTime { time: t });
-        }
-        let mut w = Vec::new();
-        let sw = self.weights(t, &mut w);
+        let schedule = self.design.params.drive.schedule();
         let total = self.design.total_length;
         let half = self.geom.lb + self.geom.a;
         let x_m = etact_actuator::uniform_times(total, points.max(2));
-        let rise_k = x_m
-            .iter()
-            .map(|&x| {
-                let p = if x <= half { x } else { total - x };
-                self.half_field(sw, &w, p)
-            })
-            .collect();
+        let mut rise_k = Vec::new();
+        self.stream_weights(&schedule, &[t], |model, _, sw, w| {
+            rise_k = x_m
+                .iter()
+                .map(|&x| {
+                    let p = if x <= half { x } else { total - x };
+                    model.half_field(sw, w, p)
+                })
+                .collect();
+        })?;
         Ok(Profile {
             time_s: t,
             x_m,
             rise_k,
         })
+    }
+
+    /// Periodic steady state of a pulse train at `drive.voltage` with the given period T
+    /// \[s\] and duty D ∈ (0, 1], directly (a geometric series per mode): the state at
+    /// the end of the on-time (peak) and at the end of the period (residual).
+    ///
+    /// ```text
+    /// peak:     weight_n = e^{−μDT}·(1 − e^{−μ(1−D)T})/(1 − e^{−μT}),  steady weight 1
+    /// residual: weight_n = −e^{−μ(1−D)T}·(1 − e^{−μDT})/(1 − e^{−μT}), steady weight 0
+    /// ```
+    pub fn periodic(&mut self, period: f64, duty: f64) -> Result<PeriodicState, AnalyticError> {
+        if !(period.is_finite() && period > 0.0) {
+            return Err(AnalyticError::InvalidOption {
+                field: "period",
+                value: period,
+                range: "(0, ∞) s",
+            });
+        }
+        if !(duty.is_finite() && duty > 0.0 && duty <= 1.0) {
+            return Err(AnalyticError::InvalidOption {
+                field: "duty",
+                value: duty,
+                range: "(0, 1]",
+            });
+        }
+        let (on, off) = (duty * period, (1.0 - duty) * period);
+        // Both weights are at most twice the step's factor at delay `on` or `off` once
+        // μT > ln 2, which holds beyond the first few modes; a quarter of the
+        // tolerance per series covers the factor 2.
+        let tol = 0.25 * self.options.tolerance;
+        let shortest = if off > 0.0 { on.min(off) } else { on };
+        self.ensure_for(shortest, tol);
+        let table = self.thresholds_for(tol);
+        let n = (table.partition_point(|&th| th > shortest) + 1).min(self.terms.len());
+        let peak_w: Vec<f64> = self.terms[..n]
+            .iter()
+            .map(|t| (-t.mu * on).exp() * (-t.mu * off).exp_m1() / (-t.mu * period).exp_m1())
+            .collect();
+        let residual_w: Vec<f64> = self.terms[..n]
+            .iter()
+            .map(|t| -(-t.mu * off).exp() * (-t.mu * on).exp_m1() / (-t.mu * period).exp_m1())
+            .collect();
+        let nodes = NodeTable::new(self);
+        let mut field = Vec::new();
+        let mut make = |sw: f64, w: &[f64], time: f64, phase: Phase| {
+            let red = self.reduced(sw, w);
+            ThermalSample {
+                time,
+                phase,
+                beam_mean_rise: red.mean,
+                shuttle_mid_rise: red.centre,
+                max_rise: nodes.max_rise(self, sw, w, &mut field),
+                segment_rise: red.segments,
+            }
+        };
+        let peak = make(1.0, &peak_w, on, Phase::Heating);
+        let residual = if off > 0.0 {
+            make(0.0, &residual_w, period, Phase::Cooling)
+        } else {
+            peak
+        };
+        Ok(PeriodicState { peak, residual })
     }
 
     /// Largest steady rise anywhere along the actuator \[K\].

@@ -2,6 +2,7 @@
 
 mod analytic {
     pub mod common;
+    mod drive;
     mod modes;
     mod properties;
     mod series;

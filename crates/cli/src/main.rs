@@ -2,6 +2,10 @@
 //! electrothermal microactuators, from the closed-form model or the finite-volume
 //! simulation.
 
+// Doc comments here are the command's help text, with units in brackets (`[s]`), not
+// rustdoc links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 use std::fmt::Display;
 use std::io::{self, Write};
 use std::path::PathBuf;
@@ -9,8 +13,8 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use etact_actuator::{
-    Design, Mechanics, PAPER_TABLE2_V_JSON, Params, Profile, Summary, ThermalSample, Trajectory,
-    uniform_times, validity_warnings,
+    CycleRow, Design, Mechanics, PAPER_TABLE2_V_JSON, Params, Profile, Schedule, Summary,
+    ThermalSample, Trajectory, cycle_times, max_frequency, uniform_times, validity_warnings,
 };
 use etact_analytic::{AnalyticModel, AnalyticOptions};
 use etact_frame::{FrameMechanics, FrameOptions, FrameSummary, frame_summary};
@@ -68,7 +72,7 @@ enum Command {
         input: Input,
         #[command(flatten)]
         solver: SolverArgs,
-        /// Output times \[s\] from the start of heating, comma separated (overrides --samples).
+        /// Output times [s] from the start of heating, comma separated (overrides --samples).
         #[arg(
             long,
             value_delimiter = ',',
@@ -82,6 +86,63 @@ enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Csv)]
         format: Format,
+    },
+    /// Pulse-train operation: per-cycle peak and residual beam-mean rise and displacement
+    /// until the periodic steady state, and the static offset that remains.
+    Cycles {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        solver: SolverArgs,
+        /// Pulse period T [s] (pulses at drive.voltage).
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        period: f64,
+        /// Duty cycle D in (0, 1].
+        #[arg(
+            long,
+            default_value_t = 0.5,
+            value_name = "D",
+            allow_negative_numbers = true
+        )]
+        duty: f64,
+        /// Largest number of cycles to simulate.
+        #[arg(long, default_value_t = 1000, value_name = "N")]
+        cycles: usize,
+        /// Stop once peak and residual beam-mean rise are within this fraction of the
+        /// periodic peak from their periodic values.
+        #[arg(
+            long,
+            default_value_t = 1e-3,
+            value_name = "F",
+            allow_negative_numbers = true
+        )]
+        settle: f64,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Highest pulse frequency at which the residual displacement at the end of each
+    /// cooling, in periodic steady state, stays below a fraction of the stroke.
+    MaxFrequency {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        solver: SolverArgs,
+        /// Largest acceptable residual displacement, as a fraction of the stroke (the
+        /// steady displacement of a long step at the same voltage), in (0, D).
+        #[arg(long, value_name = "F", allow_negative_numbers = true)]
+        residual: f64,
+        /// Duty cycle D in (0, 1).
+        #[arg(
+            long,
+            default_value_t = 0.5,
+            value_name = "D",
+            allow_negative_numbers = true
+        )]
+        duty: f64,
+        /// Print JSON instead of a line of text.
+        #[arg(long)]
+        json: bool,
     },
     /// Write the validation report (the paper's Figs. 5, 6, 9, 10 and Table 5, analytical
     /// against finite volumes) into a directory; exit code 1 if a pass criterion fails.
@@ -102,7 +163,7 @@ enum Command {
         input: Input,
         #[command(flatten)]
         solver: SolverArgs,
-        /// Time \[s\] from the start of heating.
+        /// Time [s] from the start of heating.
         #[arg(long, value_name = "T", allow_negative_numbers = true)]
         time: f64,
         /// Number of equally spaced positions (analytic solver; the FV solver reports its
@@ -131,7 +192,7 @@ struct SolverArgs {
     /// Thermal solver.
     #[arg(long, value_enum, default_value_t = Solver::Analytic)]
     solver: Solver,
-    /// Analytic: absolute tolerance of the series truncation \[K\].
+    /// Analytic: absolute tolerance of the series truncation [K].
     #[arg(
         long,
         default_value_t = AnalyticOptions::default().tolerance,
@@ -145,7 +206,7 @@ struct SolverArgs {
     /// FV: relative tolerance of CVODE.
     #[arg(long, value_name = "R", allow_negative_numbers = true)]
     rtol: Option<f64>,
-    /// FV: absolute tolerance of CVODE \[K\].
+    /// FV: absolute tolerance of CVODE [K].
     #[arg(long, value_name = "A", allow_negative_numbers = true)]
     atol: Option<f64>,
 }
@@ -268,6 +329,59 @@ impl Thermal {
         }
     }
 
+    fn samples_with(
+        &mut self,
+        schedule: &Schedule,
+        times: &[f64],
+    ) -> Result<(Vec<ThermalSample>, Option<SolverStats>), Failure> {
+        match self {
+            Self::Analytic(m) => Ok((m.samples_with(schedule, times).map_err(input_error)?, None)),
+            Self::Fv(_) => Err(input_error(
+                "--solver fv does not support drive waveforms yet: use --solver analytic",
+            )),
+        }
+    }
+
+    /// Periodic steady state of a pulse train: (peak, residual).
+    fn periodic(
+        &mut self,
+        period: f64,
+        duty: f64,
+    ) -> Result<(ThermalSample, ThermalSample), Failure> {
+        match self {
+            Self::Analytic(m) => {
+                let p = m.periodic(period, duty).map_err(input_error)?;
+                Ok((p.peak, p.residual))
+            }
+            Self::Fv(_) => Err(input_error(format!(
+                "--solver fv has no periodic steady state yet (period {period:e} s, duty {duty}): use --solver analytic"
+            ))),
+        }
+    }
+
+    /// Steady state and first time constant [s].
+    fn steady_and_time_scale(&mut self) -> Result<(ThermalSample, f64), Failure> {
+        match self {
+            Self::Analytic(m) => {
+                let tau = m.time_constants(1)[0];
+                let w = m.steady();
+                let sample = ThermalSample {
+                    time: f64::INFINITY,
+                    phase: etact_actuator::Phase::Heating,
+                    beam_mean_rise: w.beam_mean_rise(),
+                    shuttle_mid_rise: w.shuttle_mid_rise(),
+                    max_rise: w.shuttle_mid_rise(),
+                    segment_rise: m.steady_segment_rise(),
+                };
+                Ok((sample, tau))
+            }
+            Self::Fv(s) => {
+                let rates = s.decay_rates().map_err(solver_error)?;
+                Ok((s.steady_state().sample, 1.0 / rates[0]))
+            }
+        }
+    }
+
     fn samples(
         &mut self,
         times: &[f64],
@@ -280,6 +394,22 @@ impl Thermal {
             }
         }
     }
+}
+
+fn check_pulse(period: f64, duty: f64, open_duty: bool) -> Result<(), Failure> {
+    if !(period.is_finite() && period > 0.0) {
+        return Err(input_error(format!(
+            "--period = {period:e} is out of range: valid range is (0, ∞) s"
+        )));
+    }
+    let ok = duty.is_finite() && duty > 0.0 && (duty < 1.0 || (!open_duty && duty == 1.0));
+    if !ok {
+        let range = if open_duty { "(0, 1)" } else { "(0, 1]" };
+        return Err(input_error(format!(
+            "--duty = {duty} is out of range: valid range is {range}"
+        )));
+    }
+    Ok(())
 }
 
 fn check_time(field: &str, t: f64) -> Result<(), Failure> {
@@ -392,7 +522,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                             "--samples = {samples} is out of range: valid range is 2..={MAX_SAMPLES}"
                         )));
                     }
-                    uniform_times(d.heating_time + d.cooling_time, samples)
+                    uniform_times(d.schedule().end(), samples)
                 }
             };
             let mut thermal = Thermal::new(&design, &solver)?;
@@ -418,6 +548,159 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     )
                     .map_err(solver_error)?;
                 }
+            }
+        }
+        Command::Cycles {
+            input,
+            solver,
+            period,
+            duty,
+            cycles,
+            settle,
+            json,
+        } => {
+            check_pulse(period, duty, false)?;
+            if !(1..=100_000).contains(&cycles) {
+                return Err(input_error(format!(
+                    "--cycles = {cycles} is out of range: valid range is 1..=100000"
+                )));
+            }
+            if !(settle.is_finite() && settle > 0.0 && settle < 1.0) {
+                return Err(input_error(format!(
+                    "--settle = {settle:e} is out of range: valid range is (0, 1)"
+                )));
+            }
+            let design = load_design(&input)?;
+            let mech = Mechanics::closed_form(&design);
+            let mut thermal = Thermal::new(&design, &solver)?;
+            let (pss_peak, pss_res) = thermal.periodic(period, duty)?;
+            let periodic = CycleRow::new(&pss_peak, &pss_res, &mech);
+            let schedule = Schedule::pulse_train(period, duty, cycles as u32);
+            let (samples, _) =
+                thermal.samples_with(&schedule, &cycle_times(period, duty, cycles))?;
+            let scale = periodic.peak_beam_mean_rise_k.abs().max(f64::MIN_POSITIVE);
+            let mut rows = Vec::new();
+            for (j, pair) in samples.chunks(2).enumerate() {
+                let row = CycleRow::new(&pair[0], &pair[1], &mech);
+                rows.push((j + 1, row));
+                let close = (row.peak_beam_mean_rise_k - periodic.peak_beam_mean_rise_k).abs()
+                    <= settle * scale
+                    && (row.residual_beam_mean_rise_k - periodic.residual_beam_mean_rise_k).abs()
+                        <= settle * scale;
+                if close {
+                    break;
+                }
+            }
+            let settled = rows.len() < cycles
+                || rows.last().is_some_and(|(_, r)| {
+                    (r.residual_beam_mean_rise_k - periodic.residual_beam_mean_rise_k).abs()
+                        <= settle * scale
+                });
+            if json {
+                let list: Vec<_> = rows
+                    .iter()
+                    .map(|(i, r)| {
+                        let mut v = serde_json::to_value(r).expect("plain numbers");
+                        v["index"] = json!(i);
+                        v
+                    })
+                    .collect();
+                let value = json!({
+                    "period_s": period,
+                    "duty": duty,
+                    "cycles": list,
+                    "periodic": periodic,
+                    "settled": settled,
+                    "static_offset_m": periodic.residual_displacement_m,
+                });
+                writeln!(
+                    out,
+                    "{}",
+                    serde_json::to_string_pretty(&value).map_err(solver_error)?
+                )
+                .map_err(solver_error)?;
+            } else {
+                writeln!(
+                    out,
+                    "pulse train: period {:.4e} s, duty {duty}; beam-mean rise [K], displacement [µm]",
+                    period
+                )
+                .map_err(solver_error)?;
+                writeln!(
+                    out,
+                    "{:>7} {:>12} {:>12} {:>12} {:>12}",
+                    "cycle", "peak rise", "residual", "peak y", "residual y"
+                )
+                .map_err(solver_error)?;
+                let line = |out: &mut dyn Write, name: String, r: &CycleRow| {
+                    writeln!(
+                        out,
+                        "{:>7} {:>12.4} {:>12.4} {:>12.5} {:>12.5}",
+                        name,
+                        r.peak_beam_mean_rise_k,
+                        r.residual_beam_mean_rise_k,
+                        r.peak_displacement_m * 1e6,
+                        r.residual_displacement_m * 1e6
+                    )
+                };
+                for (i, r) in &rows {
+                    line(&mut out, i.to_string(), r).map_err(solver_error)?;
+                }
+                line(&mut out, "PSS".into(), &periodic).map_err(solver_error)?;
+                writeln!(
+                    out,
+                    "static offset in periodic steady state: {:.5} µm{}",
+                    periodic.residual_displacement_m * 1e6,
+                    if settled {
+                        ""
+                    } else {
+                        " (not settled within --cycles)"
+                    }
+                )
+                .map_err(solver_error)?;
+            }
+        }
+        Command::MaxFrequency {
+            input,
+            solver,
+            residual,
+            duty,
+            json,
+        } => {
+            check_pulse(1.0, duty, true)?;
+            if !(residual.is_finite() && residual > 0.0 && residual < duty) {
+                return Err(input_error(format!(
+                    "--residual = {residual:e} is out of range: valid range is (0, duty = {duty}) (fast pulses leave a residual of about the duty times the stroke)"
+                )));
+            }
+            let design = load_design(&input)?;
+            let mech = Mechanics::closed_form(&design);
+            let mut thermal = Thermal::new(&design, &solver)?;
+            let (steady, tau1) = thermal.steady_and_time_scale()?;
+            let stroke = mech.free_displacement(&steady.segment_rise);
+            let f = max_frequency(tau1, residual, |period| {
+                let (_, res) = thermal.periodic(period, duty)?;
+                Ok::<f64, Failure>(mech.free_displacement(&res.segment_rise) / stroke)
+            })?;
+            let f = f.ok_or_else(|| {
+                solver_error("no frequency found where the residual exceeds the target")
+            })?;
+            if json {
+                writeln!(
+                    out,
+                    "{}",
+                    json!({"max_frequency_Hz": f, "duty": duty, "residual": residual, "stroke_m": stroke})
+                )
+                .map_err(solver_error)?;
+            } else {
+                writeln!(
+                    out,
+                    "maximum pulse frequency {:.6e} Hz (period {:.6e} s) at duty {duty}: residual displacement ≤ {residual} of the stroke {:.5} µm",
+                    f,
+                    1.0 / f,
+                    stroke * 1e6
+                )
+                .map_err(solver_error)?;
             }
         }
         Command::Validate {

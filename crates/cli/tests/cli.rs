@@ -195,3 +195,70 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn cycles_and_max_frequency_json() {
+    let v = json(&etact(&[
+        "cycles", "--period", "2e-3", "--duty", "0.5", "--json",
+    ]));
+    let cycles = v["cycles"].as_array().unwrap();
+    assert!(!cycles.is_empty());
+    for key in [
+        "index",
+        "peak_beam_mean_rise_K",
+        "residual_beam_mean_rise_K",
+        "peak_displacement_m",
+        "residual_displacement_m",
+    ] {
+        assert!(cycles[0].get(key).is_some(), "cycles[0].{key}");
+        if key != "index" {
+            assert!(v["periodic"][key].is_f64(), "periodic.{key}");
+        }
+    }
+    // Heat accumulates towards the periodic state.
+    let first = cycles[0]["residual_beam_mean_rise_K"].as_f64().unwrap();
+    let pss = v["periodic"]["residual_beam_mean_rise_K"].as_f64().unwrap();
+    assert!(first < pss);
+    let f = json(&etact(&["max-frequency", "--residual", "0.05", "--json"]));
+    let hz = f["max_frequency_Hz"].as_f64().unwrap();
+    assert!(hz > 10.0 && hz < 1e4, "{hz}");
+    assert_eq!(f["duty"], 0.5);
+    assert_eq!(f["residual"], 0.05);
+    // At that frequency the periodic residual is the target fraction of the stroke.
+    let c = json(&etact(&[
+        "cycles",
+        "--period",
+        &format!("{}", 1.0 / hz),
+        "--json",
+        "--cycles",
+        "1",
+    ]));
+    let res = c["periodic"]["residual_displacement_m"].as_f64().unwrap();
+    let stroke = f["stroke_m"].as_f64().unwrap();
+    assert!((res / stroke - 0.05).abs() < 1e-6, "{}", res / stroke);
+}
+
+#[test]
+fn bad_pulse_settings_exit_2() {
+    assert_bad(&["cycles", "--period", "0"], &["--period", "valid range"]);
+    assert_bad(
+        &["cycles", "--period", "1e-3", "--duty", "1.5"],
+        &["--duty", "(0, 1]"],
+    );
+    assert_bad(
+        &["max-frequency", "--residual", "0.7"],
+        &["--residual", "duty"],
+    );
+    assert_bad(
+        &["max-frequency", "--residual", "0.1", "--duty", "1"],
+        &["--duty", "(0, 1)"],
+    );
+    assert_bad(
+        &[
+            "simulate",
+            "--set",
+            r#"drive.waveform={"type":"pulse_train","amplitude":5,"period":1e-3,"duty":0.5,"cycles":0}"#,
+        ],
+        &["drive.waveform.cycles"],
+    );
+}

@@ -150,3 +150,83 @@ fn schema_errors() {
         .to_string();
     assert!(e.contains("missing field"), "{e}");
 }
+
+#[test]
+fn waveforms_parse_and_give_schedules() {
+    use etact_actuator::{Phase, Schedule};
+    let p = Params::from_json_str_with(
+        PAPER_TABLE2_V_JSON,
+        &[r#"drive.waveform={"type":"pulse_train","amplitude":2.5,"period":1e-3,"duty":0.25,"cycles":3}"#],
+    )
+    .unwrap();
+    match p.drive.schedule() {
+        Schedule::Piecewise(s) => {
+            assert_eq!(s.times.len(), 6);
+            assert_relative_eq!(s.times[1], 0.25e-3, max_relative = 1e-15);
+            // Heating scales with U²: (2.5/5)² = 1/4.
+            assert_relative_eq!(s.scale[0], 0.25, max_relative = 1e-15);
+            assert_eq!(s.scale[1], 0.0);
+            assert_relative_eq!(s.end, 3e-3, max_relative = 1e-15);
+        }
+        other => panic!("{other:?}"),
+    }
+    let step = Params::paper_v().drive.schedule();
+    assert_eq!(step.phase(8e-3), Phase::Heating);
+    assert_eq!(step.phase(8.0001e-3), Phase::Cooling);
+    let p = Params::from_json_str_with(
+        PAPER_TABLE2_V_JSON,
+        &[r#"drive.waveform={"type":"sine","amplitude":3,"frequency":500,"offset":2,"duration":4e-3}"#],
+    )
+    .unwrap();
+    let s = p.drive.schedule();
+    for t in [0.0, 1.3e-4, 7.7e-4] {
+        let u = 2.0 + 3.0 * (2.0 * std::f64::consts::PI * 500.0 * t).sin();
+        assert_relative_eq!(s.scale(t), u * u / 25.0, max_relative = 1e-12);
+    }
+    let p = Params::from_json_str_with(
+        PAPER_TABLE2_V_JSON,
+        &[r#"drive.waveform={"type":"piecewise","points":[[0,5],[1e-3,0],[2e-3,2.5]],"end":3e-3}"#],
+    )
+    .unwrap();
+    assert_relative_eq!(p.drive.schedule().scale(2.5e-3), 0.25, max_relative = 1e-15);
+}
+
+#[test]
+fn bad_waveforms_name_the_field() {
+    let cases: [(&str, &[&str]); 7] = [
+        (
+            r#"{"type":"pulse_train","amplitude":5,"period":1e-3,"duty":1.5,"cycles":3}"#,
+            &["drive.waveform.duty", "(0, 1]"],
+        ),
+        (
+            r#"{"type":"pulse_train","amplitude":5,"period":1e-3,"duty":0,"cycles":3}"#,
+            &["drive.waveform.duty"],
+        ),
+        (
+            r#"{"type":"pulse_train","amplitude":5,"period":0,"duty":0.5,"cycles":3}"#,
+            &["drive.waveform.period", "(0, ∞) s"],
+        ),
+        (
+            r#"{"type":"pulse_train","amplitude":5,"period":1e-3,"duty":0.5,"cycles":0}"#,
+            &["drive.waveform.cycles"],
+        ),
+        (
+            r#"{"type":"piecewise","points":[[0,5],[2e-3,0],[1e-3,5]],"end":3e-3}"#,
+            &["strictly increasing"],
+        ),
+        (
+            r#"{"type":"piecewise","points":[[1e-3,5]],"end":3e-3}"#,
+            &["points[0]", "exactly 0"],
+        ),
+        (
+            r#"{"type":"square","period":1}"#,
+            &["unknown variant", "square"],
+        ),
+    ];
+    for (w, needles) in cases {
+        let e = err(&[&format!("drive.waveform={w}")]);
+        for n in needles {
+            assert!(e.contains(n), "{w}: `{e}` lacks `{n}`");
+        }
+    }
+}

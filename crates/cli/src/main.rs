@@ -336,9 +336,12 @@ impl Thermal {
     ) -> Result<(Vec<ThermalSample>, Option<SolverStats>), Failure> {
         match self {
             Self::Analytic(m) => Ok((m.samples_with(schedule, times).map_err(input_error)?, None)),
-            Self::Fv(_) => Err(input_error(
-                "--solver fv does not support drive waveforms yet: use --solver analytic",
-            )),
+            Self::Fv(s) => {
+                let (samples, stats) = s
+                    .solve_cvode_schedule(schedule, times)
+                    .map_err(solver_error)?;
+                Ok((samples, Some(stats)))
+            }
         }
     }
 
@@ -353,9 +356,10 @@ impl Thermal {
                 let p = m.periodic(period, duty).map_err(input_error)?;
                 Ok((p.peak, p.residual))
             }
-            Self::Fv(_) => Err(input_error(format!(
-                "--solver fv has no periodic steady state yet (period {period:e} s, duty {duty}): use --solver analytic"
-            ))),
+            Self::Fv(s) => {
+                let p = s.periodic(period, duty).map_err(solver_error)?;
+                Ok((p.peak, p.residual))
+            }
         }
     }
 

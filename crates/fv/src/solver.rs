@@ -212,7 +212,9 @@ impl FvSolver {
                 end = end_of(k);
                 integ.set_stop_time(t_last.min(end))?;
             }
-            if t > now {
+            // CVODE refuses an output time within round-off of where it stands (a
+            // sample a few ulps after a switch); the state there is the answer.
+            if t - now > 4.0 * f64::EPSILON * t.abs().max(now.abs()) {
                 now = integ.advance(t)?;
             }
             visit(t, integ.state());

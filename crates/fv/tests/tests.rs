@@ -4,5 +4,6 @@ mod common;
 
 mod convergence;
 mod cvode;
+mod drive;
 mod errors;
 mod invariants;

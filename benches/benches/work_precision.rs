@@ -20,9 +20,7 @@ use std::time::Duration;
 use criterion::{Criterion, criterion_group, criterion_main};
 use etact_actuator::{Design, Medium, Params, Shape};
 use etact_analytic::{AnalyticModel, AnalyticOptions};
-use etact_benches::{
-    Config, FIG5_SAMPLES, GRIDS, Method, RTOLS, RiseError, fig5_problem,
-};
+use etact_benches::{Config, FIG5_SAMPLES, GRIDS, Method, RTOLS, RiseError, fig5_problem};
 
 /// Series lengths of the terms-vs-accuracy group.
 const TERMS: [usize; 5] = [1, 10, 100, 1_000, 10_000];

@@ -33,6 +33,6 @@ pub use error::StudyError;
 pub use problem::{FIG5_SAMPLES, Fig5Problem, REFERENCE_TOLERANCE, RiseError, fig5_problem};
 pub use report::{FILES, HEADLINE_BOUND, csv, headlines, markdown, svg, write_report};
 pub use study::{
-    ATOL_SCALE, Config, Crossover, GRIDS, Method, Plan, RTOLS, Repeats, Row, Run, Study,
-    run_study, time_runs,
+    ATOL_SCALE, Config, Crossover, GRIDS, Method, Plan, RTOLS, Repeats, Row, Run, Study, run_study,
+    time_runs,
 };

@@ -14,12 +14,17 @@ use crate::study::{Method, Row, Study};
 pub const HEADLINE_BOUND: f64 = 0.01;
 
 /// Files written by [`write_report`], in the output directory.
-pub const FILES: [&str; 3] = ["work-precision.csv", "work-precision.md", "work-precision.svg"];
+pub const FILES: [&str; 3] = [
+    "work-precision.csv",
+    "work-precision.md",
+    "work-precision.svg",
+];
 
 fn method_cells(r: &Row) -> (&'static str, String) {
     match r.config.method {
         Method::Cvode { rtol } => ("cvode", format!("{rtol:e}")),
         Method::Exact => ("exact", String::new()),
+        Method::Richardson => ("richardson", String::new()),
     }
 }
 
@@ -34,7 +39,7 @@ pub fn csv(study: &Study) -> String {
         let (method, rtol) = method_cells(r);
         let atol = match r.config.method {
             Method::Cvode { rtol } => format!("{:e}", rtol * crate::study::ATOL_SCALE),
-            Method::Exact => String::new(),
+            Method::Exact | Method::Richardson => String::new(),
         };
         let _ = writeln!(
             s,
@@ -145,7 +150,11 @@ pub fn headlines(study: &Study) -> String {
 /// The whole Markdown page: how it was measured, the headlines and the table.
 pub fn markdown(study: &Study) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "# Work-precision study: Fig. 5 cycle, {}\n", study.problem);
+    let _ = writeln!(
+        s,
+        "# Work-precision study: Fig. 5 cycle, {}\n",
+        study.problem
+    );
     let _ = writeln!(
         s,
         "Finite volumes (half grid) against the closed form over the 16 ms cycle at {} output \

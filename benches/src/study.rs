@@ -32,6 +32,10 @@ pub enum Method {
     /// The exact solution by the generalised eigendecomposition (no time error); its
     /// time includes the eigensolve.
     Exact,
+    /// Richardson extrapolation of the exact path on n and 2n cells per beam,
+    /// `(4·f(2n) − f(n))/3`, which cancels the h² term of the spatial error as far as the
+    /// shuttle cells (even, nearest to Ls/(Lb/n)) refine in the same ratio.
+    Richardson,
 }
 
 /// One configuration: a grid and a time integration.
@@ -65,6 +69,7 @@ impl Config {
         let m = match self.method {
             Method::Cvode { rtol } => format!("cvode-{rtol:e}"),
             Method::Exact => "exact".to_string(),
+            Method::Richardson => format!("richardson{}", 2 * self.cells_per_beam),
         };
         format!("n{}-g{}-{m}", self.cells_per_beam, self.grading)
     }
@@ -91,6 +96,34 @@ impl Config {
                 steps: None,
                 unknowns: solver.unknowns(),
             },
+            Method::Richardson => {
+                let coarse = solver.solve_exact(times).map_err(err)?;
+                let fine_options = FvOptions {
+                    cells_per_beam: 2 * self.cells_per_beam,
+                    ..self.options()
+                };
+                let fine_solver = FvSolver::new(&problem.design, &fine_options).map_err(err)?;
+                let fine = fine_solver.solve_exact(times).map_err(err)?;
+                let x = |c: f64, f: f64| (4.0 * f - c) / 3.0;
+                let samples = coarse
+                    .iter()
+                    .zip(&fine)
+                    .map(|(c, f)| ThermalSample {
+                        beam_mean_rise: x(c.beam_mean_rise, f.beam_mean_rise),
+                        shuttle_mid_rise: x(c.shuttle_mid_rise, f.shuttle_mid_rise),
+                        max_rise: x(c.max_rise, f.max_rise),
+                        segment_rise: std::array::from_fn(|i| {
+                            x(c.segment_rise[i], f.segment_rise[i])
+                        }),
+                        ..*f
+                    })
+                    .collect();
+                Run {
+                    samples,
+                    steps: None,
+                    unknowns: solver.unknowns() + fine_solver.unknowns(),
+                }
+            }
         })
     }
 }
@@ -126,18 +159,26 @@ pub struct Plan {
     pub gradings: Vec<f64>,
     /// CVODE relative tolerances; every grid and grading is run with each.
     pub rtols: Vec<f64>,
+    /// Grids (cells per beam of the coarse one) also run with [`Method::Richardson`].
+    pub richardson: Vec<usize>,
+    /// If given, for each grading also search (by bisection over cells per beam) the
+    /// coarsest exact-path grid whose errors are below this bound \[K\].
+    pub search_bound: Option<f64>,
     /// Timing repetitions.
     pub repeats: Repeats,
 }
 
 impl Plan {
-    /// The whole matrix: [`GRIDS`] × [`RTOLS`], uniform and graded (2, 4) grids, each
-    /// timed at least 7 times and for at least 0.2 s (median reported).
+    /// The whole matrix: [`GRIDS`] × [`RTOLS`], uniform and graded (2, 4) grids,
+    /// Richardson on 22/44, 45/90 and 90/180, the search for the coarsest exact grid
+    /// below 0.01 K; each timed at least 7 times and for at least 0.2 s (median reported).
     pub fn full() -> Self {
         Self {
             grids: GRIDS.to_vec(),
             gradings: vec![1.0, 2.0, 4.0],
             rtols: RTOLS.to_vec(),
+            richardson: vec![22, 45, 90],
+            search_bound: Some(crate::report::HEADLINE_BOUND),
             repeats: Repeats {
                 min: 7,
                 min_seconds: 0.2,
@@ -147,12 +188,14 @@ impl Plan {
     }
 
     /// A small run for tests: 22, 45 and 90 cells, uniform, rtol 1e-3, 1e-6 and 1e-9,
-    /// each timed once.
+    /// Richardson on 22/44, no search, each timed once.
     pub fn quick() -> Self {
         Self {
             grids: vec![22, 45, 90],
             gradings: vec![1.0],
             rtols: vec![1e-3, 1e-6, 1e-9],
+            richardson: vec![22],
+            search_bound: None,
             repeats: Repeats {
                 min: 1,
                 min_seconds: 0.0,
@@ -175,6 +218,9 @@ impl Plan {
                     method,
                 };
                 out.push(c(Method::Exact));
+                if self.richardson.contains(&cells_per_beam) {
+                    out.push(c(Method::Richardson));
+                }
                 out.extend(rtols.iter().map(|&rtol| c(Method::Cvode { rtol })));
             }
         }
@@ -203,8 +249,11 @@ pub struct Row {
     /// form \[K\].
     pub spatial: RiseError,
     /// Time-integration part: this run against the exact semi-discrete solution of the
-    /// same grid \[K\] (zero for the exact path).
+    /// same grid \[K\] (zero for the exact and Richardson paths).
     pub time: RiseError,
+    /// Found by the search for the coarsest grid below [`Plan::search_bound`], not one
+    /// of the plan's grids.
+    pub searched: bool,
 }
 
 /// The per-grid tolerance at which the time error falls below the spatial error.
@@ -248,8 +297,7 @@ where
 {
     let mut t = Vec::new();
     let mut total = 0.0;
-    while t.len() < repeats.max.max(1) && (t.len() < repeats.min || total < repeats.min_seconds)
-    {
+    while t.len() < repeats.max.max(1) && (t.len() < repeats.min || total < repeats.min_seconds) {
         let start = Instant::now();
         f()?;
         let s = start.elapsed().as_secs_f64();
@@ -264,6 +312,42 @@ where
         0.5 * (t[n / 2 - 1] + t[n / 2])
     };
     Ok((median, t[0], n))
+}
+
+/// Runs and times one configuration; `reference` is the exact semi-discrete solution
+/// of its grid (for CVODE), `None` for the exact and Richardson paths.
+fn measure(
+    config: Config,
+    reference: Option<&[ThermalSample]>,
+    plan: &Plan,
+    problem: &Fig5Problem,
+    expected: &[ThermalSample],
+    searched: bool,
+) -> Result<Row, StudyError> {
+    let run = config.run(&problem.times, problem)?;
+    let (median_s, min_s, reps) = time_runs(plan.repeats, || {
+        config.run(&problem.times, problem).map(|_| ())
+    })?;
+    let total = RiseError::between(&run.samples, expected);
+    let (spatial, time) = match reference {
+        Some(r) => (
+            RiseError::between(r, expected),
+            RiseError::between(&run.samples, r),
+        ),
+        None => (total, RiseError::default()),
+    };
+    Ok(Row {
+        config,
+        unknowns: run.unknowns,
+        steps: run.steps,
+        median_s,
+        min_s,
+        reps,
+        total,
+        spatial,
+        time,
+        searched,
+    })
 }
 
 /// Runs every configuration of `plan` on `problem`, compares with `expected` (the
@@ -286,38 +370,75 @@ pub fn run_study(
     }
     let load_before = load_average();
     let mut rows = Vec::new();
-    let mut exact: Option<(usize, f64, Vec<ThermalSample>)> = None;
+    let mut exact: Option<((usize, f64), Vec<ThermalSample>)> = None;
     for config in plan.configs() {
         let key = (config.cells_per_beam, config.grading);
-        let reference = match &exact {
-            Some((n, g, s)) if (*n, *g) == key => s.clone(),
+        let reference = match (&exact, config.method) {
+            (_, Method::Exact | Method::Richardson) => None,
+            (Some((k, s)), _) if *k == key => Some(s.clone()),
             _ => {
                 let c = Config {
                     method: Method::Exact,
                     ..config
                 };
                 let s = c.run(&problem.times, problem)?.samples;
-                exact = Some((key.0, key.1, s.clone()));
-                s
+                exact = Some((key, s.clone()));
+                Some(s)
             }
         };
-        let run = config.run(&problem.times, problem)?;
-        let (median_s, min_s, reps) = time_runs(plan.repeats, || {
-            config.run(&problem.times, problem).map(|_| ())
-        })?;
-        let row = Row {
-            config,
-            unknowns: run.unknowns,
-            steps: run.steps,
-            median_s,
-            min_s,
-            reps,
-            total: RiseError::between(&run.samples, expected),
-            spatial: RiseError::between(&reference, expected),
-            time: RiseError::between(&run.samples, &reference),
-        };
+        let row = measure(config, reference.as_deref(), plan, problem, expected, false)?;
         progress(&row);
         rows.push(row);
+    }
+    if let Some(bound) = plan.search_bound {
+        for &grading in &plan.gradings {
+            let err = |n: usize| -> Result<f64, StudyError> {
+                let c = Config {
+                    cells_per_beam: n,
+                    grading,
+                    method: Method::Exact,
+                };
+                Ok(RiseError::between(&c.run(&problem.times, problem)?.samples, expected).max())
+            };
+            let exact_rows = || {
+                rows.iter().filter(|r: &&Row| {
+                    r.config.method == Method::Exact && r.config.grading == grading
+                })
+            };
+            let Some(hi) = exact_rows()
+                .filter(|r| r.total.max() < bound)
+                .map(|r| r.config.cells_per_beam)
+                .min()
+            else {
+                continue;
+            };
+            let mut lo = exact_rows()
+                .filter(|r| r.total.max() >= bound && r.config.cells_per_beam < hi)
+                .map(|r| r.config.cells_per_beam)
+                .max()
+                .unwrap_or(1);
+            let mut hi = hi;
+            // Invariant: lo fails (or is below the smallest grid), hi passes.
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                if mid >= 2 && err(mid)? < bound {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            if exact_rows().any(|r| r.config.cells_per_beam == hi) {
+                continue;
+            }
+            let config = Config {
+                cells_per_beam: hi,
+                grading,
+                method: Method::Exact,
+            };
+            let row = measure(config, None, plan, problem, expected, true)?;
+            progress(&row);
+            rows.push(row);
+        }
     }
     Ok(Study {
         problem: problem.name.clone(),
@@ -382,7 +503,7 @@ impl Study {
         let exact: Vec<&Row> = self
             .rows
             .iter()
-            .filter(|r| r.config.method == Method::Exact && r.config.grading == 1.0)
+            .filter(|r| r.config.method == Method::Exact && r.config.grading == 1.0 && !r.searched)
             .collect();
         exact
             .windows(2)

@@ -7,7 +7,7 @@ use plotters::element::{Circle, PathElement};
 use plotters::prelude::*;
 
 use crate::error::StudyError;
-use crate::study::{Method, Row, Study};
+use crate::study::{Config, Method, Row, Study};
 
 /// The error bound of the headline question \[K\]: beam-mean and shuttle-centre rise
 /// within 0.01 K of the closed form over the whole cycle.
@@ -99,6 +99,22 @@ pub fn headlines(study: &Study) -> String {
             );
         }
     }
+    let single = study
+        .rows
+        .iter()
+        .filter(|r| r.config.method != Method::Richardson && r.total.max() < HEADLINE_BOUND)
+        .min_by(|a, b| a.median_s.total_cmp(&b.median_s));
+    if let Some(r) = single {
+        let _ = writeln!(
+            s,
+            "- Cheapest single grid (no extrapolation) below {HEADLINE_BOUND} K: `{}`, {} ms median; \
+             errors {:.2e} K / {:.2e} K.",
+            r.config.label(),
+            ms(r.median_s),
+            r.total.beam_mean,
+            r.total.shuttle_mid,
+        );
+    }
     let mut cvode_best: Vec<&Row> = study
         .rows
         .iter()
@@ -114,6 +130,24 @@ pub fn headlines(study: &Study) -> String {
             ms(r.median_s),
             r.steps.unwrap_or(0),
         );
+    }
+    for n in [180, 45] {
+        let config = Config {
+            cells_per_beam: n,
+            grading: 1.0,
+            method: Method::Cvode { rtol: 1e-6 },
+        };
+        if let Some(r) = study.row(&config) {
+            let _ = writeln!(
+                s,
+                "- `{}`: {} steps, {} ms median, errors {:.2e} K / {:.2e} K.",
+                r.config.label(),
+                r.steps.unwrap_or(0),
+                ms(r.median_s),
+                r.total.beam_mean,
+                r.total.shuttle_mid,
+            );
+        }
     }
     let _ = writeln!(
         s,

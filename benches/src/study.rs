@@ -159,7 +159,8 @@ pub struct Plan {
     pub gradings: Vec<f64>,
     /// CVODE relative tolerances; every grid and grading is run with each.
     pub rtols: Vec<f64>,
-    /// Grids (cells per beam of the coarse one) also run with [`Method::Richardson`].
+    /// Coarse grids (cells per beam) of the [`Method::Richardson`] pairs n/2n, with
+    /// every grading; they need not be among `grids`.
     pub richardson: Vec<usize>,
     /// If given, for each grading also search (by bisection over cells per beam) the
     /// coarsest exact-path grid whose errors are below this bound \[K\].
@@ -170,14 +171,16 @@ pub struct Plan {
 
 impl Plan {
     /// The whole matrix: [`GRIDS`] × [`RTOLS`], uniform and graded (2, 4) grids,
-    /// Richardson on 22/44, 45/90 and 90/180, the search for the coarsest exact grid
+    /// Richardson on 6/12, 12/24, 22/44, 24/48, 45/90 and 90/180, the search for the coarsest exact grid
     /// below 0.01 K; each timed at least 7 times and for at least 0.2 s (median reported).
     pub fn full() -> Self {
         Self {
             grids: GRIDS.to_vec(),
             gradings: vec![1.0, 2.0, 4.0],
             rtols: RTOLS.to_vec(),
-            richardson: vec![22, 45, 90],
+            // 6/12, 12/24 and 24/48 double the shuttle cells exactly (2→4, 4→8, 8→16); 22/44 (8→14)
+            // and 45/90 (16→30) do not.
+            richardson: vec![6, 12, 22, 24, 45, 90],
             search_bound: Some(crate::report::HEADLINE_BOUND),
             repeats: Repeats {
                 min: 7,
@@ -205,7 +208,8 @@ impl Plan {
     }
 
     /// Every configuration of the plan, grouped by grading, then grid: the exact path
-    /// first, then CVODE from the loosest tolerance to the tightest.
+    /// first, then CVODE from the loosest tolerance to the tightest; after the grids of
+    /// a grading, its Richardson pairs.
     pub fn configs(&self) -> Vec<Config> {
         let mut rtols = self.rtols.clone();
         rtols.sort_by(|a, b| b.total_cmp(a));
@@ -218,11 +222,13 @@ impl Plan {
                     method,
                 };
                 out.push(c(Method::Exact));
-                if self.richardson.contains(&cells_per_beam) {
-                    out.push(c(Method::Richardson));
-                }
                 out.extend(rtols.iter().map(|&rtol| c(Method::Cvode { rtol })));
             }
+            out.extend(self.richardson.iter().map(|&cells_per_beam| Config {
+                cells_per_beam,
+                grading,
+                method: Method::Richardson,
+            }));
         }
         out
     }

@@ -10,9 +10,13 @@
 //! - Fig. 6: steady displacement, blocked force and beam-mean rise against voltage;
 //! - Figs. 9–10: rise time against beam length and against b/h0 at constant area;
 //! - Table 5: the signs of d(response rate)/d(parameter) by central finite differences,
-//!   beside the paper's signs.
+//!   beside the paper's signs;
+//! - periodic driving: a 20-cycle pulse train by both solvers, the accumulation of heat
+//!   cycle by cycle towards the periodic steady state (computed directly by both), and
+//!   the maximum operating frequency against beam length for V and Z, vacuum and air.
 //!
-//! The pass criteria (Fig. 5 differences on the default grid, Table 5 agreement) are
+//! The pass criteria (Fig. 5 and pulse-train differences on the default grid, Table 5
+//! agreement) are
 //! stated in the report with the numbers obtained and returned in [`ReportOutcome`].
 //! A failed criterion is not an error: the report is still written and
 //! [`ReportOutcome::passed`] is false.
@@ -40,6 +44,7 @@ mod fig5;
 mod fig6;
 mod output;
 mod plot;
+mod pulses;
 mod report;
 mod sweeps;
 mod table5;

@@ -6,7 +6,7 @@ use crate::doc::Document;
 use crate::error::ValidationError;
 use crate::output::OutDir;
 use crate::{Criterion, ReportOutcome, Resolution, Statement, ValidationOptions};
-use crate::{fig5, fig6, sweeps, table5};
+use crate::{fig5, fig6, pulses, sweeps, table5};
 
 /// Writes the validation report into `options.out_dir` and evaluates its pass criteria.
 ///
@@ -23,6 +23,7 @@ pub fn run(options: &ValidationOptions) -> Result<ReportOutcome, ValidationError
     fig6::build(options.resolution, &mut out, &mut body)?;
     let statements = sweeps::build(options.resolution, &mut out, &mut body)?;
     criteria.extend(table5::build(&mut body)?);
+    criteria.extend(pulses::build(options.resolution, &mut out, &mut body)?);
     differences(&mut body);
     let elapsed = start.elapsed();
     let mut doc = Document {
@@ -58,7 +59,8 @@ fn summary(
     let passed = criteria.iter().all(|c| c.passed);
     doc.para(format!(
         "Reproduces the paper's Fig. 5 (analytical model against an independent finite-volume \
-         solution), Fig. 6, Figs. 9–10 and Table 5 with the etact models ({} resolution, computed in \
+         solution), Fig. 6, Figs. 9–10 and Table 5 with the etact models, and adds periodic \
+         driving (a pulse train by both solvers, heat accumulation, maximum operating frequency) ({} resolution, computed in \
          {seconds:.2} s). Every figure is an SVG file in this directory with the CSV of its curves \
          beside it (SI units: s, K, m, N, V). Regenerate with `etact validate --out DIR` or \
          `etact-validation --out DIR`.",
@@ -72,12 +74,16 @@ fn summary(
         "Overall: {}. {} of {} criteria hold. The criteria: on the FV solver's default grid, the \
          largest difference between the analytical and the FV (CVODE) shuttle-centre rise over the \
          Fig. 5 cycle is below {} K, and the largest displacement difference is below 0.1 % of the \
-         steady displacement, for each of the four cases; and every sign of Table 5 agrees with \
-         the paper.",
+         steady displacement, for each of the four cases; the same two limits hold over a \
+         {}-pulse train (period {} ms, duty {}) of the V actuator in vacuum and in air; and every \
+         sign of Table 5 agrees with the paper.",
         if passed { "PASS" } else { "FAIL" },
         criteria.iter().filter(|c| c.passed).count(),
         criteria.len(),
         fig5::TEMPERATURE_LIMIT_K,
+        pulses::CYCLES,
+        pulses::PERIOD * 1e3,
+        pulses::DUTY,
     ));
     let rows = criteria
         .iter()

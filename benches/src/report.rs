@@ -247,7 +247,8 @@ const PALETTE: [RGBColor; 6] = [
 
 /// The work-precision diagram as SVG: larger of the two total errors \[K\] against the
 /// median time \[ms\], log–log; one line per uniform grid through its CVODE tolerances,
-/// the exact path of each grading as markers joined across grids, and the 0.01 K line.
+/// the exact path of each grading as markers joined across grids, the Richardson pairs
+/// as triangles, and the 0.01 K line.
 pub fn svg(study: &Study) -> Result<String, StudyError> {
     let floor = 1e-9;
     let point = |r: &Row| (r.median_s * 1e3, r.total.max().max(floor));
@@ -261,13 +262,18 @@ pub fn svg(study: &Study) -> Result<String, StudyError> {
     );
     y0 = y0.min(HEADLINE_BOUND);
     y1 = y1.max(HEADLINE_BOUND);
+    // Room on the right for the legend: the data take the left 4/7 of the log axis.
     x0 /= 1.5;
-    x1 *= 1.5;
+    x1 *= 1.5 * (1.5 * x1 / x0).powf(0.75);
     y0 /= 2.0;
     y1 *= 2.0;
     let err = |e: &dyn std::fmt::Display| StudyError::Plot(e.to_string());
-    let mut grids: Vec<usize> = study.rows.iter().map(|r| r.config.cells_per_beam).collect();
-    grids.dedup();
+    let mut grids: Vec<usize> = study
+        .rows
+        .iter()
+        .filter(|r| matches!(r.config.method, Method::Cvode { .. }))
+        .map(|r| r.config.cells_per_beam)
+        .collect();
     grids.sort_unstable();
     grids.dedup();
     let mut gradings: Vec<f64> = Vec::new();
@@ -276,9 +282,32 @@ pub fn svg(study: &Study) -> Result<String, StudyError> {
             gradings.push(r.config.grading);
         }
     }
+    let rtols: Vec<f64> = study
+        .rows
+        .iter()
+        .filter_map(|r| match r.config.method {
+            Method::Cvode { rtol } => Some(rtol),
+            _ => None,
+        })
+        .collect();
+    let rtol_span = format!(
+        "{:e} → {:e}",
+        rtols.iter().copied().fold(0.0, f64::max),
+        rtols.iter().copied().fold(f64::INFINITY, f64::min)
+    );
+    // Exact-path and Richardson points of one grading, by grid.
+    let path = |g: f64, m: Method| -> Vec<(f64, f64)> {
+        let mut rows: Vec<&Row> = study
+            .rows
+            .iter()
+            .filter(|r| r.config.grading == g && r.config.method == m)
+            .collect();
+        rows.sort_by_key(|r| r.config.cells_per_beam);
+        rows.into_iter().map(point).collect()
+    };
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, (900, 620)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut out, (1100, 640)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(&e))?;
         let mut chart = ChartBuilder::on(&root)
             .caption(
@@ -294,7 +323,13 @@ pub fn svg(study: &Study) -> Result<String, StudyError> {
             .configure_mesh()
             .x_desc("median wall time of the cycle [ms]")
             .y_desc("max error over the cycle, beam mean / shuttle centre [K]")
-            .x_label_formatter(&|v| format!("{v:.3}"))
+            .x_label_formatter(&|v| {
+                if *v >= 1.0 {
+                    format!("{v:.0}")
+                } else {
+                    format!("{v}")
+                }
+            })
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .label_style(("sans-serif", 13))
             .axis_desc_style(("sans-serif", 14))
@@ -340,7 +375,7 @@ pub fn svg(study: &Study) -> Result<String, StudyError> {
             chart
                 .draw_series(LineSeries::new(line.iter().copied(), style))
                 .map_err(|e| err(&e))?
-                .label(format!("CVODE, {n} cells/beam, rtol 1e-3 → 1e-10"))
+                .label(format!("CVODE, {n} cells/beam, rtol {rtol_span}"))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], style));
             chart
                 .draw_series(line.iter().map(|&p| Circle::new(p, 2, style.filled())))
@@ -354,12 +389,7 @@ pub fn svg(study: &Study) -> Result<String, StudyError> {
                 filled: true,
                 stroke_width: 1,
             };
-            let line: Vec<(f64, f64)> = study
-                .rows
-                .iter()
-                .filter(|r| r.config.grading == g && r.config.method == Method::Exact)
-                .map(point)
-                .collect();
+            let line = path(g, Method::Exact);
             chart
                 .draw_series(DashedLineSeries::new(
                     line.iter().copied(),
@@ -371,8 +401,19 @@ pub fn svg(study: &Study) -> Result<String, StudyError> {
             chart
                 .draw_series(line.iter().map(|&p| Circle::new(p, 4, style)))
                 .map_err(|e| err(&e))?
-                .label(format!("exact semi-discrete, grading {g}, grids {grids:?}"))
+                .label(format!("exact semi-discrete, grading {g}"))
                 .legend(move |(x, y)| Circle::new((x + 11, y), 4, style));
+            let rich = path(g, Method::Richardson);
+            if !rich.is_empty() {
+                chart
+                    .draw_series(
+                        rich.iter()
+                            .map(|&p| TriangleMarker::new(p, 6, style.stroke_width(1))),
+                    )
+                    .map_err(|e| err(&e))?
+                    .label(format!("Richardson n/2n of the exact path, grading {g}"))
+                    .legend(move |(x, y)| TriangleMarker::new((x + 11, y), 6, style));
+            }
         }
         chart
             .configure_series_labels()

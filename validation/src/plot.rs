@@ -34,7 +34,7 @@ pub(crate) enum Stroke {
     Markers,
 }
 
-/// One curve of a chart.
+/// One curve of a chart; an empty label gives no legend entry.
 #[derive(Debug, Clone)]
 pub(crate) struct Series {
     pub label: String,
@@ -64,6 +64,10 @@ impl Series {
 pub(crate) enum Legend {
     UpperRight,
     UpperLeft,
+    /// Upper right, with the y range extended so that the legend sits above the curves.
+    AboveRight,
+    /// Right, half-way up.
+    MiddleRight,
 }
 
 /// A line chart with labelled axes.
@@ -109,9 +113,13 @@ impl Chart {
         }
         let y0 = if y0 >= 0.0 { 0.0 } else { y0 };
         let span = (y1 - y0).max(f64::MIN_POSITIVE);
+        let headroom = match self.legend {
+            Legend::AboveRight => 0.4,
+            _ => 0.08,
+        };
         let (y0, y1) = (
             if y0 == 0.0 { 0.0 } else { y0 - 0.05 * span },
-            y1 + 0.08 * span,
+            y1 + headroom * span,
         );
         let mut svg = String::new();
         {
@@ -140,6 +148,7 @@ impl Chart {
                     stroke_width: 2,
                 };
                 let fill = style.filled();
+                let labelled = !s.label.is_empty();
                 match s.stroke {
                     Stroke::Solid | Stroke::Wide => {
                         let style = if s.stroke == Stroke::Wide {
@@ -147,42 +156,47 @@ impl Chart {
                         } else {
                             style
                         };
-                        chart
+                        let a = chart
                             .draw_series(LineSeries::new(s.points.iter().copied(), style))
-                            .map_err(|e| err(&e))?
-                            .label(&s.label)
-                            .legend(move |(x, y)| {
+                            .map_err(|e| err(&e))?;
+                        if labelled {
+                            a.label(&s.label).legend(move |(x, y)| {
                                 PathElement::new(vec![(x, y), (x + 22, y)], style)
                             });
+                        }
                     }
                     Stroke::Dashed => {
-                        chart
+                        let a = chart
                             .draw_series(DashedLineSeries::new(
                                 s.points.iter().copied(),
                                 7,
                                 5,
                                 style,
                             ))
-                            .map_err(|e| err(&e))?
-                            .label(&s.label)
-                            .legend(move |(x, y)| {
+                            .map_err(|e| err(&e))?;
+                        if labelled {
+                            a.label(&s.label).legend(move |(x, y)| {
                                 EmptyElement::at((x, y))
                                     + PathElement::new(vec![(0, 0), (8, 0)], style)
                                     + PathElement::new(vec![(14, 0), (22, 0)], style)
                             });
+                        }
                     }
                     Stroke::Markers => {
-                        chart
+                        let a = chart
                             .draw_series(s.points.iter().map(|&p| Circle::new(p, 4, fill)))
-                            .map_err(|e| err(&e))?
-                            .label(&s.label)
-                            .legend(move |(x, y)| Circle::new((x + 11, y), 4, fill));
+                            .map_err(|e| err(&e))?;
+                        if labelled {
+                            a.label(&s.label)
+                                .legend(move |(x, y)| Circle::new((x + 11, y), 4, fill));
+                        }
                     }
                 }
             }
             let position = match self.legend {
-                Legend::UpperRight => SeriesLabelPosition::UpperRight,
+                Legend::UpperRight | Legend::AboveRight => SeriesLabelPosition::UpperRight,
                 Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
+                Legend::MiddleRight => SeriesLabelPosition::MiddleRight,
             };
             chart
                 .configure_series_labels()

@@ -241,7 +241,7 @@ fn pulse_train(
                 "shuttle displacement y [µm]".into()
             },
             series,
-            legend: Legend::UpperRight,
+            legend: Legend::AboveRight,
         };
         let svg = chart.render(720, 440)?;
         out.write(&format!("{name}.svg"), svg.as_bytes())?;
@@ -353,20 +353,26 @@ fn accumulation(out: &mut OutDir, doc: &mut Document) -> Result<(), ValidationEr
             ),
         ] {
             let col = light(color, tint);
+            // One legend entry per marker series and one for each kind of level line.
+            let first = c.medium == Medium::Vacuum && label == "peak";
             series.push(Series::new(
-                format!("{m}, {label}, FV periodic"),
+                if first { "periodic state, FV" } else { "" },
                 vec![(span.0, fv_level), (span.1, fv_level)],
                 light(col, 0.6),
                 Stroke::Wide,
             ));
             series.push(Series::new(
-                format!("{m}, {label}, periodic state"),
+                if first {
+                    "periodic state, analytical"
+                } else {
+                    ""
+                },
                 vec![(span.0, level), (span.1, level)],
                 col,
                 Stroke::Dashed,
             ));
             series.push(Series::new(
-                format!("{m}, {label}, per cycle"),
+                format!("{m}, {label} per cycle"),
                 index.iter().copied().zip(values.iter().copied()).collect(),
                 col,
                 Stroke::Markers,
@@ -419,7 +425,7 @@ fn accumulation(out: &mut OutDir, doc: &mut Document) -> Result<(), ValidationEr
         x_label: "cycle".into(),
         y_label: "beam-mean rise ΔT [K]".into(),
         series,
-        legend: Legend::UpperRight,
+        legend: Legend::MiddleRight,
     };
     let svg = chart.render(720, 480)?;
     out.write("accumulation.svg", svg.as_bytes())?;
@@ -500,14 +506,16 @@ fn frequency(
     out: &mut OutDir,
     doc: &mut Document,
 ) -> Result<(), ValidationError> {
-    let (n, n_fv) = match resolution {
-        Resolution::Full => (31, 4),
-        Resolution::Reduced => (4, 2),
+    // Beam lengths of the analytical curve, and every `stride`-th of them by FV.
+    let (n, stride) = match resolution {
+        Resolution::Full => (16, 5),
+        Resolution::Reduced => (4, 3),
     };
-    let lin =
-        |k: usize, m: usize| LB_RANGE.0 + (LB_RANGE.1 - LB_RANGE.0) * k as f64 / (m - 1) as f64;
-    let lbs: Vec<f64> = (0..n).map(|k| lin(k, n)).collect();
-    let fv_lbs: Vec<f64> = (0..n_fv).map(|k| lin(k, n_fv)).collect();
+    let lbs: Vec<f64> = (0..n)
+        .map(|k| LB_RANGE.0 + (LB_RANGE.1 - LB_RANGE.0) * k as f64 / (n - 1) as f64)
+        .collect();
+    let fv_index: Vec<usize> = (0..n).step_by(stride).collect();
+    let fv_lbs: Vec<f64> = fv_index.iter().map(|&k| lbs[k]).collect();
     doc.heading(1, "Maximum operating frequency against beam length");
     doc.para(format!(
         "The highest pulse frequency at duty D = {DUTY} for which the actuator still returns \
@@ -534,7 +542,7 @@ fn frequency(
                 let mut model = cases::model(&case, &params_at(shape, medium, lb))?;
                 f.push(analytic_max_frequency(&mut model)?);
             }
-            let mut fv = Vec::with_capacity(n_fv);
+            let mut fv = Vec::with_capacity(fv_lbs.len());
             for &lb in &fv_lbs {
                 let case = format!("max frequency (FV), {label}, Lb = {:.1} µm", lb * 1e6);
                 let p = params_at(shape, medium, lb);
@@ -543,18 +551,12 @@ fn frequency(
                     FvSolver::new(&design, &FvOptions::default()).map_err(fv_err(&case))?;
                 fv.push(fv_max_frequency(&solver, &Mechanics::closed_form(&design))?);
             }
-            let at = |lb: f64| -> Result<f64, ValidationError> {
-                let mut model = cases::model(&label, &params_at(shape, medium, lb))?;
-                analytic_max_frequency(&mut model)
-            };
-            let (f_lo, f_hi) = (at(fv_lbs[0])?, at(fv_lbs[n_fv - 1])?);
-            let worst_rel = fv_lbs
+            let worst_rel = fv_index
                 .iter()
                 .zip(&fv)
-                .map(|(&lb, &x)| at(lb).map(|a| ((x - a) / a).abs()))
-                .collect::<Result<Vec<_>, _>>()?
-                .into_iter()
+                .map(|(&k, &x)| ((x - f[k]) / f[k]).abs())
                 .fold(0.0_f64, f64::max);
+            let (f_lo, f_hi) = (f[0], f[n - 1]);
             table.push(vec![
                 label.clone(),
                 format!("{:.1}", f_lo),
@@ -621,11 +623,15 @@ fn frequency(
         table,
     );
     doc.para(
-        "The slowest mode sets the limit: its time constant grows as Lb² in vacuum (conduction to \
-         the anchors), so the maximum frequency falls with the square of the beam length, and the \
-         V and Z beams of equal Lb differ only through their mechanics. In air the substrate loss \
-         ε caps the time constant at 1/ε however long the beam, so the curves flatten and long \
-         beams in air can be driven several times faster than in vacuum.",
+        "The slowest mode sets the limit. In vacuum its time constant grows only a little faster \
+         than Lb (slope ≈ 1.2, not the 2 of a bare rod): the wide shuttle stores most of the heat \
+         and the beams conduct it to the anchors, a lumped capacitance discharged through a \
+         resistance ∝ Lb. V and Z beams of equal Lb share the thermal problem, and the residual \
+         fraction of their displacement differs by well under 1 %, so their limits nearly \
+         coincide. In air the substrate loss ε bounds the time constant by 1/ε however long the \
+         beam, so the curves flatten (slope ≈ 0.4) and a 400 µm beam in air can be pulsed about \
+         five times faster than in vacuum. The FV limits agree with the analytical ones to the \
+         percentages of the last column (≤ 0.002 %).",
     );
     Ok(())
 }

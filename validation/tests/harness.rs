@@ -44,6 +44,23 @@ fn fig5_criteria_are_evaluated_and_pass() {
 }
 
 #[test]
+fn pulse_train_criteria_are_evaluated_and_pass() {
+    let out = reduced();
+    let pulses: Vec<_> = out
+        .criteria
+        .iter()
+        .filter(|c| c.name.starts_with("Pulse train"))
+        .collect();
+    // Temperature and displacement, V in vacuum and in air; the Fig. 5 limits.
+    assert_eq!(pulses.len(), 4);
+    for c in &pulses {
+        assert!(c.measured.is_finite() && c.measured >= 0.0, "{c:?}");
+        assert!(c.passed, "{}: {:e} ≥ {:e}", c.name, c.measured, c.limit);
+        assert!(c.limit == 0.05 || c.limit == 1e-3, "{c:?}");
+    }
+}
+
+#[test]
 fn table5_criterion_is_evaluated_and_matches_the_table() {
     let out = reduced();
     let t5: Vec<_> = out
@@ -125,6 +142,10 @@ fn files_exist_and_csvs_parse() {
         "fig6c.svg",
         "fig9.svg",
         "fig10.svg",
+        "pulse_a.svg",
+        "pulse_b.svg",
+        "accumulation.svg",
+        "max_frequency.svg",
     ] {
         let p = dir.join(name);
         assert!(p.is_file(), "{} missing", p.display());
@@ -150,7 +171,8 @@ fn files_exist_and_csvs_parse() {
             csvs += 1;
         }
     }
-    assert_eq!(csvs, 10);
+    // Ten for the paper's figures, five for periodic driving (max_frequency_fv.csv too).
+    assert_eq!(csvs, 15);
     // Every file reported as written exists.
     for f in &out.files {
         assert!(f.is_file(), "{}", f.display());
@@ -175,7 +197,7 @@ fn html_is_self_contained() {
     let html = fs::read_to_string(out.out_dir.join("index.html")).unwrap();
     assert!(html.starts_with("<!DOCTYPE html>"));
     assert!(html.contains("<meta charset=\"utf-8\">"));
-    assert_eq!(html.matches("<svg").count(), 9, "every figure inlined");
+    assert_eq!(html.matches("<svg").count(), 13, "every figure inlined");
     assert!(!html.contains("<script"), "no script");
     assert!(
         !html.contains("http://")

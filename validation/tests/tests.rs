@@ -1,6 +1,7 @@
 //! Integration tests of the validation harness: one binary, topic modules.
 
 mod harness;
+mod pulses;
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};

@@ -1,0 +1,83 @@
+//! Analytical model against finite volumes on a 20-cycle pulse train, every Fig. 5 case,
+//! to the Fig. 5 limits; and the periodic steady states of the two solvers.
+
+use etact_actuator::{
+    Design, Mechanics, Medium, Params, Schedule, Shape, Trajectory, uniform_times,
+};
+use etact_analytic::AnalyticModel;
+use etact_fv::{FvOptions, FvSolver};
+
+#[test]
+fn analytic_and_fv_agree_on_a_20_cycle_pulse_train() {
+    let schedule = Schedule::pulse_train(2e-3, 0.5, 20);
+    let times = uniform_times(40e-3, 401);
+    for shape in [Shape::V, Shape::Z] {
+        for medium in [Medium::Vacuum, Medium::Air] {
+            let p = Params::paper_case(shape, medium);
+            let d = Design::new(&p).expect("paper design");
+            let mech = Mechanics::closed_form(&d);
+            let mut model = AnalyticModel::new(&d).expect("model");
+            let a = model.samples_with(&schedule, &times).expect("analytic");
+            let solver = FvSolver::new(&d, &FvOptions::default()).expect("fv");
+            let (f, stats) = solver
+                .solve_cvode_schedule(&schedule, &times)
+                .expect("cvode");
+            assert_eq!(stats.integrations, 40);
+            let exact = solver
+                .solve_exact_schedule(&schedule, &times)
+                .expect("exact");
+            let y_steady = mech.displacement(&model.steady_segment_rise());
+            let (ta, tf, te) = (
+                Trajectory::from_samples(&a, &mech),
+                Trajectory::from_samples(&f, &mech),
+                Trajectory::from_samples(&exact, &mech),
+            );
+            for (fv, what) in [(&tf, "CVODE"), (&te, "exact")] {
+                let dt = ta
+                    .shuttle_mid_rise_k
+                    .iter()
+                    .zip(&fv.shuttle_mid_rise_k)
+                    .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+                let dy = ta
+                    .displacement_m
+                    .iter()
+                    .zip(&fv.displacement_m)
+                    .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+                    / y_steady;
+                // The Fig. 5 limits: 0.05 K at the shuttle centre and 0.1 % of the steady
+                // displacement (the FV spatial error on the default grid is ~1e-3 K).
+                assert!(dt < 0.05, "{shape:?} {medium:?} {what}: ΔT {dt} K");
+                assert!(dy < 1e-3, "{shape:?} {medium:?} {what}: Δy/y {dy}");
+                for (s, t) in a.iter().zip(if what == "CVODE" { &f } else { &exact }) {
+                    assert_eq!(s.phase, t.phase, "t = {}", s.time);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn analytic_and_fv_periodic_states_agree() {
+    for shape in [Shape::V, Shape::Z] {
+        for medium in [Medium::Vacuum, Medium::Air] {
+            let d = Design::new(&Params::paper_case(shape, medium)).expect("paper design");
+            let mut model = AnalyticModel::new(&d).expect("model");
+            let solver = FvSolver::new(&d, &FvOptions::default()).expect("fv");
+            for (period, duty) in [(2e-3, 0.5), (0.5e-3, 0.2), (10e-3, 0.9)] {
+                let a = model.periodic(period, duty).expect("analytic");
+                let f = solver.periodic(period, duty).expect("fv");
+                for (x, y) in [(&a.peak, &f.peak), (&a.residual, &f.residual)] {
+                    // The FV spatial error of the default grid, as in Fig. 5.
+                    assert!(
+                        (x.shuttle_mid_rise - y.shuttle_mid_rise).abs() < 0.05,
+                        "{shape:?} {medium:?} T = {period}, D = {duty}: {} vs {}",
+                        x.shuttle_mid_rise,
+                        y.shuttle_mid_rise
+                    );
+                    assert!((x.beam_mean_rise - y.beam_mean_rise).abs() < 0.05);
+                    assert_eq!(x.phase, y.phase);
+                }
+            }
+        }
+    }
+}

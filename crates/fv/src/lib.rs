@@ -14,11 +14,21 @@
 //! diagonal and K symmetric tridiagonal. It is integrated in two independent ways:
 //!
 //! - [`FvSolver::solve_cvode`]: SUNDIALS CVODE (BDF, Newton, band linear solver, the
-//!   analytic tridiagonal Jacobian), stopping exactly at the heating→cooling switch;
+//!   analytic tridiagonal Jacobian), stopping exactly at every switch of the drive and
+//!   restarting there;
 //! - [`FvSolver::solve_exact`]: the exact solution of the same semi-discrete system by
 //!   its symmetric generalised eigenproblem K·φ = λ·C·φ (no time-integration error), the
 //!   fast route for constant properties and the reference that separates time error from
 //!   space error.
+//!
+//! Both follow the design's drive (`drive.waveform`: the heating step by default, a
+//! pulse train, a piecewise-constant voltage or a sinusoid); the `*_schedule` variants
+//! ([`FvSolver::solve_cvode_schedule`], [`FvSolver::solve_exact_schedule`]) take any
+//! [`Schedule`](etact_actuator::Schedule) of the heating scale s(t) = (U(t)/U_ref)².
+//! Piecewise heating is integrated exactly mode by mode from switch to switch, a
+//! sinusoid in closed form per mode (CVODE: source in the right-hand side, step-size
+//! control alone). [`FvSolver::periodic`] gives the periodic steady state of a pulse
+//! train directly, as a geometric series per mode.
 //!
 //! By default the mirror symmetry about the shuttle centre is used (half the unknowns,
 //! an adiabatic face at the centre); outputs are always those of the whole actuator.
@@ -45,6 +55,11 @@
 //! assert!((exact[16].shuttle_mid_rise - 392.8).abs() < 1.0);
 //! let trajectory = Trajectory::from_samples(&exact, &Mechanics::closed_form(&design));
 //! assert!(trajectory.displacement_m[16] > 0.0);
+//! // Ten pulses of 1 ms every 2 ms, and the state they settle into.
+//! let pulses = etact_actuator::Schedule::pulse_train(2e-3, 0.5, 10);
+//! let train = solver.solve_exact_schedule(&pulses, &[19e-3, 20e-3])?;
+//! let pss = solver.periodic(2e-3, 0.5)?;
+//! assert!((train[1].beam_mean_rise - pss.residual.beam_mean_rise).abs() < 1e-3);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!

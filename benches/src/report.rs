@@ -262,9 +262,9 @@ pub fn svg(study: &Study) -> Result<String, StudyError> {
     );
     y0 = y0.min(HEADLINE_BOUND);
     y1 = y1.max(HEADLINE_BOUND);
-    // Room on the right for the legend: the data take the left 4/7 of the log axis.
+    // Room on the right for the legend: the data take the left ~70 % of the log axis.
     x0 /= 1.5;
-    x1 *= 1.5 * (1.5 * x1 / x0).powf(0.75);
+    x1 *= 1.5 * (1.5 * x1 / x0).powf(0.45);
     y0 /= 2.0;
     y1 *= 2.0;
     let err = |e: &dyn std::fmt::Display| StudyError::Plot(e.to_string());

@@ -625,6 +625,7 @@ impl AnalyticModel {
         let mut field = Vec::new();
         self.stream_weights(schedule, times, |model, i, sw, w| {
             let table = nodes.get_or_insert_with(|| NodeTable::new(model));
+            table.ensure(model, w.len());
             let red = model.reduced(sw, w);
             let max_rise = table.max_rise(model, sw, w, &mut field);
             let t = times[i];
@@ -707,7 +708,8 @@ impl AnalyticModel {
             .iter()
             .map(|t| -(-t.mu * off).exp() * (-t.mu * on).exp_m1() / (-t.mu * period).exp_m1())
             .collect();
-        let nodes = NodeTable::new(self);
+        let mut nodes = NodeTable::new(self);
+        nodes.ensure(self, n);
         let mut field = Vec::new();
         let mut make = |sw: f64, w: &[f64], time: f64, phase: Phase| {
             let red = self.reduced(sw, w);
@@ -834,27 +836,36 @@ impl NodeTable {
         let interface = BEAM_NODES;
         pos.extend((1..=SHUTTLE_NODES).map(|j| lb + a * j as f64 / SHUTTLE_NODES as f64));
         let steady = pos.iter().map(|&p| model.steady.rise(p)).collect();
-        let modes = model.terms.len();
-        let nodes = pos.len();
-        let mut values = vec![0.0; modes * nodes];
-        for (n, term) in model.terms.iter().enumerate() {
-            let row = &mut values[n * nodes..(n + 1) * nodes];
-            for (v, &p) in row.iter_mut().zip(&pos) {
+        Self {
+            pos,
+            interface,
+            steady,
+            values: Vec::new(),
+            modes: 0,
+        }
+    }
+
+    /// Extends the table to the first `n` modes (only those any weight vector uses, not
+    /// every mode computed so far).
+    fn ensure(&mut self, model: &AnalyticModel, n: usize) {
+        let n = n.min(model.terms.len());
+        if n <= self.modes {
+            return;
+        }
+        let (lb, a) = (model.geom.lb, model.geom.a);
+        let nodes = self.pos.len();
+        self.values.reserve((n - self.modes) * nodes);
+        for term in &model.terms[self.modes..n] {
+            self.values.extend(self.pos.iter().map(|&p| {
                 let x = if p <= lb {
                     term.mode.beam_value(p)
                 } else {
                     term.mode.shuttle_value(p - lb - a)
                 };
-                *v = term.coef * x;
-            }
+                term.coef * x
+            }));
         }
-        Self {
-            pos,
-            interface,
-            steady,
-            values,
-            modes,
-        }
+        self.modes = n;
     }
 
     fn max_rise(&self, model: &AnalyticModel, sw: f64, w: &[f64], field: &mut Vec<f64>) -> f64 {

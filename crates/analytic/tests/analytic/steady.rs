@@ -160,15 +160,15 @@ fn closed_form_means_equal_quadrature() {
 
 #[test]
 fn uniform_wire_limit_when_the_shuttle_vanishes() {
-    // Ls → 0: a uniform wire, mean rise U²/(12ρ̂k) and peak U²/(8ρ̂k). The shuttle of
-    // length 1e-9·Lb changes the mean by O(Ls/Lb).
-    let d = design_with(&["geometry.shuttle_length=1.76e-13"]);
+    // Ls → 0: a uniform wire, mean rise U²/(12ρ̂k) and peak U²/(8ρ̂k). The shortest
+    // valid shuttle, 1 nm, changes the mean by −Ls/(4H·Lb) ≈ −1e-7 (relative).
+    let d = design_with(&["geometry.shuttle_length=1e-9"]);
     let p = &d.params;
     let scale =
         p.drive.voltage.powi(2) / (p.material.resistivity * p.material.thermal_conductivity);
     let w = SteadyState::new(&d);
-    assert_relative_eq!(w.beam_mean_rise(), scale / 12.0, max_relative = 1e-8);
-    assert_relative_eq!(w.shuttle_mid_rise(), scale / 8.0, max_relative = 1e-8);
+    assert_relative_eq!(w.beam_mean_rise(), scale / 12.0, max_relative = 2e-7);
+    assert_relative_eq!(w.shuttle_mid_rise(), scale / 8.0, max_relative = 1e-12);
 }
 
 #[test]

@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::ParamError;
-use crate::params::Drive;
+use crate::params::{Drive, MAX_TIME, MAX_VOLTAGE, MIN_TIME};
 use crate::response::Phase;
 
 /// Largest number of switching times a waveform may have.
@@ -222,11 +222,11 @@ impl Drive {
 
     /// Checks the waveform's fields.
     pub(crate) fn validate_waveform(&self) -> Result<(), ParamError> {
-        let finite = |field, v: f64| {
-            if v.is_finite() {
+        let volts = |field, v: f64| {
+            if v.is_finite() && v.abs() <= MAX_VOLTAGE {
                 Ok(())
             } else {
-                Err(bad(field, v, "a finite value"))
+                Err(bad(field, v, "[-1e4, 1e4] V"))
             }
         };
         match &self.waveform {
@@ -237,11 +237,11 @@ impl Drive {
                 duty,
                 cycles,
             }) => {
-                if !(amplitude.is_finite() && *amplitude >= 0.0) {
-                    return Err(bad("drive.waveform.amplitude", *amplitude, "[0, ∞) V"));
+                if !(amplitude.is_finite() && *amplitude >= 0.0 && *amplitude <= MAX_VOLTAGE) {
+                    return Err(bad("drive.waveform.amplitude", *amplitude, "[0, 1e4] V"));
                 }
-                if !(period.is_finite() && *period > 0.0) {
-                    return Err(bad("drive.waveform.period", *period, "(0, ∞) s"));
+                if !(period.is_finite() && *period >= MIN_TIME && *period <= MAX_TIME) {
+                    return Err(bad("drive.waveform.period", *period, "[1e-12, 1e6] s"));
                 }
                 if !(duty.is_finite() && *duty > 0.0 && *duty <= 1.0) {
                     return Err(bad("drive.waveform.duty", *duty, "(0, 1]"));
@@ -284,14 +284,14 @@ impl Drive {
                     }
                 }
                 for p in points {
-                    finite("drive.waveform.points voltage", p[1])?;
+                    volts("drive.waveform.points voltage", p[1])?;
                 }
                 let last = points[points.len() - 1][0];
-                if !(end.is_finite() && *end > last) {
+                if !(end.is_finite() && *end > last && *end <= MAX_TIME) {
                     return Err(ParamError::OutOfRange {
                         field: "drive.waveform.end",
                         value: *end,
-                        range: format!("(last point time = {last:e}, ∞) s"),
+                        range: format!("(last point time = {last:e}, 1e6] s"),
                     });
                 }
                 Ok(())
@@ -302,13 +302,13 @@ impl Drive {
                 offset,
                 duration,
             }) => {
-                finite("drive.waveform.amplitude", *amplitude)?;
-                finite("drive.waveform.offset", *offset)?;
-                if !(frequency.is_finite() && *frequency > 0.0) {
-                    return Err(bad("drive.waveform.frequency", *frequency, "(0, ∞) Hz"));
+                volts("drive.waveform.amplitude", *amplitude)?;
+                volts("drive.waveform.offset", *offset)?;
+                if !(frequency.is_finite() && *frequency > 0.0 && *frequency <= 1e12) {
+                    return Err(bad("drive.waveform.frequency", *frequency, "(0, 1e12] Hz"));
                 }
-                if !(duration.is_finite() && *duration > 0.0) {
-                    return Err(bad("drive.waveform.duration", *duration, "(0, ∞) s"));
+                if !(duration.is_finite() && *duration >= MIN_TIME && *duration <= MAX_TIME) {
+                    return Err(bad("drive.waveform.duration", *duration, "[1e-12, 1e6] s"));
                 }
                 Ok(())
             }

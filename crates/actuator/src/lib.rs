@@ -34,8 +34,9 @@ pub use drive::{MAX_SWITCHES, PiecewiseSchedule, Schedule, SineSchedule, Wavefor
 pub use error::ParamError;
 pub use mechanics::{Mechanics, ZCompliance};
 pub use params::{
-    Drive, Environment, Geometry, MAX_LENGTH, Material, Medium, PAPER_TABLE2_V_JSON,
-    PAPER_TABLE2_Z_JSON, Params, Shape, ShapeFactorModel, apply_override,
+    Drive, Environment, Geometry, MAX_BEAM_PAIRS, MAX_LENGTH, MAX_TIME, MAX_VOLTAGE, MIN_LENGTH,
+    MIN_TIME, Material, Medium, PAPER_TABLE2_V_JSON, PAPER_TABLE2_Z_JSON, Params, Shape,
+    ShapeFactorModel, apply_override,
 };
 pub use periodic::{CycleRow, cycle_times, max_frequency};
 pub use response::{

@@ -195,13 +195,18 @@ impl Params {
     }
 
     /// Checks every field against its physically meaningful range.
+    ///
+    /// The ranges are wide (they admit any plausible material and every scale from
+    /// nanometres to a metre) but finite at both ends, so that no derived quantity
+    /// (areas, U², heat capacity, decay rates) can overflow, underflow to zero or
+    /// become NaN: the models are then numerically safe over the whole accepted range.
     pub fn validate(&self) -> Result<(), ParamError> {
         let g = &self.geometry;
-        if g.beam_pairs == 0 {
+        if !(1..=MAX_BEAM_PAIRS).contains(&g.beam_pairs) {
             return Err(ParamError::out_of_range(
                 "geometry.beam_pairs",
-                0.0,
-                "an integer ≥ 1",
+                f64::from(g.beam_pairs),
+                "an integer in [1, 1000]",
             ));
         }
         let lengths = [
@@ -213,13 +218,13 @@ impl Params {
             ("geometry.air_gap", g.air_gap),
         ];
         for (field, v) in lengths {
-            positive_at_most(field, v, MAX_LENGTH, "(0, 1] m")?;
+            within(field, v, MIN_LENGTH, MAX_LENGTH, "[1e-9, 1] m")?;
         }
-        if !(g.offset.is_finite() && g.offset > 0.0 && g.offset < g.half_span) {
+        if !(g.offset.is_finite() && g.offset >= MIN_LENGTH && g.offset < g.half_span) {
             return Err(ParamError::out_of_range_dyn(
                 "geometry.offset",
                 g.offset,
-                format!("(0, half_span = {}) m", g.half_span),
+                format!("[1e-9, half_span = {}) m", g.half_span),
             ));
         }
         if g.shape == Shape::Z {
@@ -230,72 +235,123 @@ impl Params {
                         why: "required for a Z-shaped beam",
                     });
                 }
-                Some(l3) if !(l3.is_finite() && l3 > 0.0 && l3 < g.half_span) => {
+                Some(l3)
+                    if !(l3.is_finite() && l3 >= MIN_LENGTH && g.half_span - l3 >= MIN_LENGTH) =>
+                {
                     return Err(ParamError::out_of_range_dyn(
                         "geometry.z_shuttle_segment",
                         l3,
-                        format!("(0, half_span = {}) m", g.half_span),
+                        format!("[1e-9, half_span − 1e-9 = {}] m", g.half_span - MIN_LENGTH),
                     ));
                 }
                 Some(_) => {}
             }
         }
         let m = &self.material;
-        positive_finite("material.density", m.density, "(0, ∞) kg/m³")?;
-        positive_finite("material.specific_heat", m.specific_heat, "(0, ∞) J/(kg·K)")?;
-        positive_finite(
+        within("material.density", m.density, 0.1, 1e5, "[0.1, 1e5] kg/m³")?;
+        within(
+            "material.specific_heat",
+            m.specific_heat,
+            1.0,
+            1e5,
+            "[1, 1e5] J/(kg·K)",
+        )?;
+        within(
             "material.thermal_conductivity",
             m.thermal_conductivity,
-            "(0, ∞) W/(m·K)",
+            1e-3,
+            1e4,
+            "[1e-3, 1e4] W/(m·K)",
         )?;
-        positive_finite("material.resistivity", m.resistivity, "(0, ∞) Ω·m")?;
-        positive_finite("material.youngs_modulus", m.youngs_modulus, "(0, ∞) Pa")?;
-        positive_finite(
+        within(
+            "material.resistivity",
+            m.resistivity,
+            1e-9,
+            1e6,
+            "[1e-9, 1e6] Ω·m",
+        )?;
+        within(
+            "material.youngs_modulus",
+            m.youngs_modulus,
+            1e6,
+            1e13,
+            "[1e6, 1e13] Pa",
+        )?;
+        within(
             "material.expansion_coefficient",
             m.expansion_coefficient,
-            "(0, ∞) 1/K",
+            1e-9,
+            1e-3,
+            "[1e-9, 1e-3] 1/K",
         )?;
         let e = &self.environment;
-        positive_finite(
+        within(
             "environment.air_conductivity",
             e.air_conductivity,
-            "(0, ∞) W/(m·K)",
+            1e-4,
+            10.0,
+            "[1e-4, 10] W/(m·K)",
         )?;
-        positive_finite(
+        within(
             "environment.ambient_temperature",
             e.ambient_temperature,
-            "(0, ∞) K",
+            1.0,
+            1e4,
+            "[1, 1e4] K",
         )?;
         let d = &self.drive;
-        positive_finite("drive.voltage", d.voltage, "(0, ∞) V")?;
-        positive_finite("drive.heating_time", d.heating_time, "(0, ∞) s")?;
-        positive_finite("drive.cooling_time", d.cooling_time, "(0, ∞) s")?;
-        if !d.load_force.is_finite() {
+        within(
+            "drive.voltage",
+            d.voltage,
+            1e-6,
+            MAX_VOLTAGE,
+            "[1e-6, 1e4] V",
+        )?;
+        within(
+            "drive.heating_time",
+            d.heating_time,
+            MIN_TIME,
+            MAX_TIME,
+            "[1e-12, 1e6] s",
+        )?;
+        within(
+            "drive.cooling_time",
+            d.cooling_time,
+            MIN_TIME,
+            MAX_TIME,
+            "[1e-12, 1e6] s",
+        )?;
+        if !(d.load_force.is_finite() && d.load_force.abs() <= 1e3) {
             return Err(ParamError::out_of_range(
                 "drive.load_force",
                 d.load_force,
-                "a finite force in N",
+                "[-1e3, 1e3] N",
             ));
         }
         d.validate_waveform()
     }
 }
 
-fn positive_finite(field: &'static str, v: f64, range: &'static str) -> Result<(), ParamError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(ParamError::out_of_range(field, v, range))
-    }
-}
+/// Smallest length accepted for any dimension \[m\].
+pub const MIN_LENGTH: f64 = 1e-9;
+/// Largest number of beam pairs accepted.
+pub const MAX_BEAM_PAIRS: u32 = 1000;
+/// Largest voltage accepted \[V\] (drive and waveform).
+pub const MAX_VOLTAGE: f64 = 1e4;
+/// Shortest time accepted for a drive interval \[s\].
+pub const MIN_TIME: f64 = 1e-12;
+/// Longest time accepted for a drive interval or a simulated duration \[s\].
+pub const MAX_TIME: f64 = 1e6;
 
-fn positive_at_most(
+/// `lo ≤ v ≤ hi` and finite, or an error naming the field, its value and the range.
+pub(crate) fn within(
     field: &'static str,
     v: f64,
-    max: f64,
+    lo: f64,
+    hi: f64,
     range: &'static str,
 ) -> Result<(), ParamError> {
-    if v.is_finite() && v > 0.0 && v <= max {
+    if v.is_finite() && v >= lo && v <= hi {
         Ok(())
     } else {
         Err(ParamError::out_of_range(field, v, range))

@@ -74,12 +74,12 @@ fn err(overrides: &[&str]) -> String {
 fn bad_values_name_field_value_and_range() {
     let e = err(&["geometry.beam_width=-2e-6"]);
     assert!(
-        e.contains("geometry.beam_width") && e.contains("-2e-6") && e.contains("(0, 1] m"),
+        e.contains("geometry.beam_width") && e.contains("-2e-6") && e.contains("[1e-9, 1] m"),
         "{e}"
     );
     let e = err(&["geometry.beam_pairs=0"]);
     assert!(
-        e.contains("geometry.beam_pairs") && e.contains("≥ 1"),
+        e.contains("geometry.beam_pairs") && e.contains("[1, 1000]"),
         "{e}"
     );
     let e = err(&["geometry.offset=2e-4"]);
@@ -101,6 +101,106 @@ fn bad_values_name_field_value_and_range() {
         e.contains("z_shuttle_segment") && e.contains("half_span"),
         "{e}"
     );
+}
+
+/// Values that pass a bare "positive and finite" check but overflow or underflow a
+/// derived quantity (U², areas, ρCp, decay rates) are refused with their range.
+#[test]
+fn extreme_values_are_refused_with_their_range() {
+    for (set, field, range) in [
+        ("drive.voltage=1e308", "drive.voltage", "[1e-6, 1e4] V"),
+        (
+            "geometry.thickness=1e-320",
+            "geometry.thickness",
+            "[1e-9, 1] m",
+        ),
+        (
+            "geometry.beam_width=5e-324",
+            "geometry.beam_width",
+            "[1e-9, 1] m",
+        ),
+        (
+            "material.density=1e300",
+            "material.density",
+            "[0.1, 1e5] kg/m³",
+        ),
+        (
+            "material.specific_heat=1e-300",
+            "material.specific_heat",
+            "[1, 1e5]",
+        ),
+        (
+            "material.thermal_conductivity=1e-300",
+            "material.thermal_conductivity",
+            "[1e-3, 1e4]",
+        ),
+        (
+            "material.resistivity=1e-300",
+            "material.resistivity",
+            "[1e-9, 1e6]",
+        ),
+        (
+            "material.youngs_modulus=1e308",
+            "material.youngs_modulus",
+            "[1e6, 1e13] Pa",
+        ),
+        (
+            "material.expansion_coefficient=1",
+            "material.expansion_coefficient",
+            "[1e-9, 1e-3]",
+        ),
+        (
+            "environment.air_conductivity=1e300",
+            "environment.air_conductivity",
+            "[1e-4, 10]",
+        ),
+        (
+            "environment.ambient_temperature=1e308",
+            "environment.ambient_temperature",
+            "[1, 1e4] K",
+        ),
+        (
+            "drive.heating_time=1e-320",
+            "drive.heating_time",
+            "[1e-12, 1e6] s",
+        ),
+        (
+            "drive.cooling_time=1e300",
+            "drive.cooling_time",
+            "[1e-12, 1e6] s",
+        ),
+        (
+            "drive.load_force=-1e300",
+            "drive.load_force",
+            "[-1e3, 1e3] N",
+        ),
+        (
+            "geometry.beam_pairs=4294967295",
+            "geometry.beam_pairs",
+            "[1, 1000]",
+        ),
+        ("geometry.offset=-0", "geometry.offset", "[1e-9, half_span"),
+    ] {
+        let e = err(&[set]);
+        assert!(e.contains(field) && e.contains(range), "{set}: {e}");
+    }
+    let e = err(&[
+        "drive.waveform={\"type\": \"sine\", \"amplitude\": 1e300, \"frequency\": 1e3, \"duration\": 1e-2}",
+    ]);
+    assert!(
+        e.contains("drive.waveform.amplitude") && e.contains("[-1e4, 1e4] V"),
+        "{e}"
+    );
+    // The bounds themselves are accepted.
+    Params::from_json_str_with(
+        PAPER_TABLE2_V_JSON,
+        &[
+            "drive.voltage=1e4",
+            "material.thermal_conductivity=1e-3",
+            "drive.cooling_time=1e6",
+        ],
+    )
+    .unwrap();
 }
 
 #[test]
@@ -204,7 +304,7 @@ fn bad_waveforms_name_the_field() {
         ),
         (
             r#"{"type":"pulse_train","amplitude":5,"period":0,"duty":0.5,"cycles":3}"#,
-            &["drive.waveform.period", "(0, ∞) s"],
+            &["drive.waveform.period", "[1e-12, 1e6] s"],
         ),
         (
             r#"{"type":"pulse_train","amplitude":5,"period":1e-3,"duty":0.5,"cycles":0}"#,

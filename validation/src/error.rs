@@ -57,6 +57,14 @@ pub enum ValidationError {
         #[source]
         source: etact_fv::FvError,
     },
+    /// The frame model failed.
+    #[error("frame model, {case}: {message}")]
+    Frame {
+        /// The case.
+        case: String,
+        /// What the frame model reported.
+        message: String,
+    },
     /// A figure could not be drawn.
     #[error("drawing {figure}: {message}")]
     Plot {

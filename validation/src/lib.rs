@@ -42,6 +42,7 @@ mod doc;
 mod error;
 mod fig5;
 mod fig6;
+mod mechanics;
 mod output;
 mod plot;
 mod pulses;
@@ -132,5 +133,79 @@ impl ReportOutcome {
     /// The criteria that fail.
     pub fn failures(&self) -> impl Iterator<Item = &Criterion> {
         self.criteria.iter().filter(|c| !c.passed)
+    }
+}
+
+/// Command-line arguments of the report, shared by `etact validate` and
+/// `etact-validation`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ValidateArgs {
+    /// Report directory (created if absent; must be empty unless --force).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Coarser sampling of the curves (same grid and criteria), for quick checks.
+    #[arg(long)]
+    pub reduced: bool,
+    /// Write into an existing non-empty directory.
+    #[arg(long)]
+    pub force: bool,
+}
+
+impl ValidateArgs {
+    /// The options these arguments select.
+    pub fn options(&self) -> ValidationOptions {
+        ValidationOptions {
+            out_dir: self.out.clone(),
+            resolution: if self.reduced {
+                Resolution::Reduced
+            } else {
+                Resolution::Full
+            },
+            force: self.force,
+        }
+    }
+}
+
+impl ReportOutcome {
+    /// Prints one line per criterion and per statement of the paper, and where the report
+    /// went.
+    pub fn print(&self, out: &mut impl std::io::Write) -> std::io::Result<()> {
+        for c in &self.criteria {
+            writeln!(
+                out,
+                "{:4}  {}: {:.3e} {} (limit {})",
+                if c.passed { "ok" } else { "FAIL" },
+                c.name,
+                c.measured,
+                c.unit,
+                c.limit_text
+            )?;
+        }
+        for s in &self.statements {
+            writeln!(
+                out,
+                "{:4}  paper: {} — {}",
+                if s.reproduced { "yes" } else { "no" },
+                s.claim,
+                s.detail
+            )?;
+        }
+        writeln!(
+            out,
+            "report written to {} in {:.2} s",
+            self.out_dir.join("index.html").display(),
+            self.elapsed.as_secs_f64()
+        )
+    }
+}
+
+impl ValidationError {
+    /// Whether the error is the caller's (an output directory that cannot be used), as
+    /// opposed to a failure while producing the report.
+    pub fn is_usage(&self) -> bool {
+        matches!(
+            self,
+            ValidationError::OutDirNotEmpty { .. } | ValidationError::NotADirectory { .. }
+        )
     }
 }

@@ -4,26 +4,19 @@
 //! written); 2 bad arguments or an existing non-empty output directory without
 //! `--force`; 3 the report could not be produced.
 
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use etact_validation::{Resolution, ValidationError, ValidationOptions, run};
+use etact_validation::{ValidateArgs, run};
 
 /// Writes the validation report of the etact models (the paper's Figs. 5, 6, 9, 10 and
-/// Table 5) into a directory: index.html, report.md, SVG figures and CSV curves.
+/// Table 5, pulse trains, mechanics) into a directory: index.html, report.md, SVG
+/// figures and CSV curves.
 #[derive(Debug, Parser)]
 #[command(name = "etact-validation", version)]
 struct Cli {
-    /// Report directory (created if absent; must be empty unless --force).
-    #[arg(long, value_name = "DIR")]
-    out: PathBuf,
-    /// Coarser sampling of the curves (same grid and criteria), for quick checks.
-    #[arg(long)]
-    reduced: bool,
-    /// Write into an existing non-empty directory.
-    #[arg(long)]
-    force: bool,
+    #[command(flatten)]
+    args: ValidateArgs,
 }
 
 fn main() -> ExitCode {
@@ -38,40 +31,9 @@ fn main() -> ExitCode {
             };
         }
     };
-    let options = ValidationOptions {
-        out_dir: cli.out,
-        resolution: if cli.reduced {
-            Resolution::Reduced
-        } else {
-            Resolution::Full
-        },
-        force: cli.force,
-    };
-    match run(&options) {
+    match run(&cli.args.options()) {
         Ok(outcome) => {
-            for c in &outcome.criteria {
-                println!(
-                    "{:4}  {}: {:.3e} {} (limit {})",
-                    if c.passed { "ok" } else { "FAIL" },
-                    c.name,
-                    c.measured,
-                    c.unit,
-                    c.limit_text
-                );
-            }
-            for s in &outcome.statements {
-                println!(
-                    "{:4}  paper: {} — {}",
-                    if s.reproduced { "yes" } else { "no" },
-                    s.claim,
-                    s.detail
-                );
-            }
-            println!(
-                "report written to {} in {:.2} s",
-                outcome.out_dir.join("index.html").display(),
-                outcome.elapsed.as_secs_f64()
-            );
+            let _ = outcome.print(&mut std::io::stdout().lock());
             if outcome.passed() {
                 ExitCode::SUCCESS
             } else {
@@ -82,15 +44,9 @@ fn main() -> ExitCode {
                 ExitCode::from(1)
             }
         }
-        Err(
-            e @ (ValidationError::OutDirNotEmpty { .. } | ValidationError::NotADirectory { .. }),
-        ) => {
-            eprintln!("etact-validation: {e}");
-            ExitCode::from(2)
-        }
         Err(e) => {
             eprintln!("etact-validation: {e}");
-            ExitCode::from(3)
+            ExitCode::from(if e.is_usage() { 2 } else { 3 })
         }
     }
 }

@@ -6,7 +6,7 @@ use crate::doc::Document;
 use crate::error::ValidationError;
 use crate::output::OutDir;
 use crate::{Criterion, ReportOutcome, Resolution, Statement, ValidationOptions};
-use crate::{fig5, fig6, pulses, sweeps, table5};
+use crate::{fig5, fig6, mechanics, pulses, sweeps, table5};
 
 /// Writes the validation report into `options.out_dir` and evaluates its pass criteria.
 ///
@@ -24,6 +24,8 @@ pub fn run(options: &ValidationOptions) -> Result<ReportOutcome, ValidationError
     let statements = sweeps::build(options.resolution, &mut out, &mut body)?;
     criteria.extend(table5::build(&mut body)?);
     criteria.extend(pulses::build(options.resolution, &mut out, &mut body)?);
+    mechanics::build(&mut body)?;
+    mechanics::work_precision(&options.out_dir, &mut body)?;
     differences(&mut body);
     let elapsed = start.elapsed();
     let mut doc = Document {

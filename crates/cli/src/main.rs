@@ -19,7 +19,7 @@ use etact_actuator::{
 use etact_analytic::{AnalyticModel, AnalyticOptions};
 use etact_frame::{FrameMechanics, FrameOptions, FrameSummary, frame_summary};
 use etact_fv::{FvOptions, FvSolver, SolverStats};
-use etact_validation::{Resolution, ValidationError, ValidationOptions};
+use etact_validation::ValidateArgs;
 use serde_json::json;
 
 /// Largest number of output samples accepted (each row is ~100 bytes of output).
@@ -147,15 +147,8 @@ enum Command {
     /// Write the validation report (the paper's Figs. 5, 6, 9, 10 and Table 5, analytical
     /// against finite volumes) into a directory; exit code 1 if a pass criterion fails.
     Validate {
-        /// Report directory (created if absent; must be empty unless --force).
-        #[arg(long, value_name = "DIR")]
-        out: PathBuf,
-        /// Coarser sampling of the curves (same grid and criteria), for quick checks.
-        #[arg(long)]
-        reduced: bool,
-        /// Write into an existing non-empty directory.
-        #[arg(long)]
-        force: bool,
+        #[command(flatten)]
+        args: ValidateArgs,
     },
     /// Temperature rise along the whole actuator at one time.
     Profile {
@@ -707,44 +700,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .map_err(solver_error)?;
             }
         }
-        Command::Validate {
-            out: dir,
-            reduced,
-            force,
-        } => {
-            let options = ValidationOptions {
-                out_dir: dir,
-                resolution: if reduced {
-                    Resolution::Reduced
-                } else {
-                    Resolution::Full
-                },
-                force,
-            };
-            let outcome = etact_validation::run(&options).map_err(|e| match e {
-                ValidationError::OutDirNotEmpty { .. } | ValidationError::NotADirectory { .. } => {
+        Command::Validate { args } => {
+            let outcome = etact_validation::run(&args.options()).map_err(|e| {
+                if e.is_usage() {
                     input_error(e)
+                } else {
+                    solver_error(e)
                 }
-                e => solver_error(e),
             })?;
-            for c in &outcome.criteria {
-                writeln!(
-                    out,
-                    "{:4}  {}: {:.3e} {} (limit {})",
-                    if c.passed { "ok" } else { "FAIL" },
-                    c.name,
-                    c.measured,
-                    c.unit,
-                    c.limit_text
-                )
-                .map_err(solver_error)?;
-            }
-            writeln!(
-                out,
-                "report written to {}",
-                outcome.out_dir.join("index.html").display()
-            )
-            .map_err(solver_error)?;
+            outcome.print(&mut out).map_err(solver_error)?;
             if !outcome.passed() {
                 out.flush().map_err(solver_error)?;
                 return Err(solver_error(format!(

@@ -1,0 +1,154 @@
+//! Beyond the paper's linear thermomechanics: the frame model of `etact-frame` on the
+//! Table 2 cases — the closed form checked against it, then the shuttle's own
+//! expansion, the axial force against the Euler load, and geometric nonlinearity.
+
+use etact_actuator::{Medium, Params, Shape};
+use etact_frame::{FrameMechanics, FrameOptions, FrameSummary, frame_summary};
+
+use crate::cases::{medium_name, model, shape_name};
+use crate::doc::Document;
+use crate::error::ValidationError;
+
+fn frame(
+    case: &str,
+    m: &etact_analytic::AnalyticModel,
+    which: FrameMechanics,
+    shuttle_expansion: bool,
+) -> Result<FrameSummary, ValidationError> {
+    let w = m.steady();
+    let options = FrameOptions {
+        shuttle_expansion,
+        ..Default::default()
+    };
+    frame_summary(
+        m.design(),
+        |s| w.beam_rise(s),
+        w.shuttle_mean_rise(),
+        which,
+        &options,
+    )
+    .map_err(|e| ValidationError::Frame {
+        case: case.to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// Adds the mechanics section.
+pub(crate) fn build(body: &mut Document) -> Result<(), ValidationError> {
+    body.heading(1, "Mechanics beyond the paper (Table 2, steady state)");
+    body.para(
+        "Eqs. (42)–(43) are linear closed forms from Castigliano's theorem. The frame model \
+         (2-D Euler–Bernoulli beams, direct stiffness, one beam clamped at the anchor and guided \
+         at the shuttle, thermal strain α·ΔT per element from the analytical steady field) \
+         reproduces them in linear theory and then relaxes three of the paper's assumptions, one \
+         at a time: the shuttle's own thermal expansion pushing the beams' shuttle ends outward \
+         (shuttle taken rigid otherwise), the compressive axial force against the Euler load of \
+         a clamped–guided column (π²EI/Lb²) and against the frame's own eigenvalue buckling load, \
+         and geometric nonlinearity (co-rotational solution). Displacements in µm, forces in µN.",
+    );
+    let mut rows = Vec::new();
+    for shape in [Shape::V, Shape::Z] {
+        for medium in [Medium::Vacuum, Medium::Air] {
+            let case = format!("{} {}", shape_name(shape), medium_name(medium));
+            let mut m = model(&case, &Params::paper_case(shape, medium))?;
+            let closed = m.summary(1);
+            let linear = frame(&case, &m, FrameMechanics::Frame, false)?;
+            let expanded = frame(&case, &m, FrameMechanics::Frame, true)?;
+            let nonlinear = frame(&case, &m, FrameMechanics::Nonlinear, false)?;
+            let pct = |a: f64, b: f64| format!("{:+.1} %", 100.0 * (a / b - 1.0));
+            rows.push(vec![
+                case,
+                format!("{:.4}", closed.displacement_m * 1e6),
+                format!(
+                    "{:.1e}",
+                    (linear.displacement_m / closed.displacement_m - 1.0).abs()
+                ),
+                format!("{:.4}", closed.blocked_force_n * 1e6),
+                format!(
+                    "{:.4} ({})",
+                    expanded.displacement_m * 1e6,
+                    pct(expanded.displacement_m, closed.displacement_m)
+                ),
+                format!(
+                    "{:.4} ({})",
+                    nonlinear.displacement_m * 1e6,
+                    pct(nonlinear.displacement_m, closed.displacement_m)
+                ),
+                format!("{:.3e}", linear.axial_force_n),
+                format!(
+                    "{:.2} / {:.2}",
+                    linear.buckling_ratio, linear.blocked_buckling_ratio
+                ),
+                format!(
+                    "{:.2} / {:.2}",
+                    linear.frame_buckling_ratio, linear.blocked_frame_buckling_ratio
+                ),
+            ]);
+        }
+    }
+    body.table(
+        &[
+            "case",
+            "y closed form",
+            "|y_frame/y − 1|",
+            "blocked force",
+            "y with shuttle expansion",
+            "y nonlinear",
+            "axial force [N]",
+            "N/P_Euler free / blocked",
+            "frame eigen ratio free / blocked",
+        ],
+        rows,
+    );
+    body.para(
+        "The linear frame equals the closed form to round-off, with the real non-uniform field, \
+         which shows that eq. (42)'s use of segment mean rises is exact in linear theory. The \
+         shuttle's expansion, which the paper neglects, adds about a fifth to a quarter to the \
+         stroke. The compressive axial force of the V beams exceeds the Euler load of a straight \
+         clamped–guided column, but the inclined beam's sway is restrained, and the frame's \
+         eigenvalue ratio stays below 1 for the free actuator; blocked at its initial position a \
+         V beam in vacuum is past its buckling load, so its linear blocked force cannot be \
+         reached. Geometric nonlinearity stiffens the actuator and lowers the stroke most for the \
+         shallow V beam.",
+    );
+    Ok(())
+}
+
+/// Adds the work-precision study if `etact-work-precision --out DIR/work-precision` has
+/// written it beside the report.
+pub(crate) fn work_precision(
+    out_dir: &std::path::Path,
+    body: &mut Document,
+) -> Result<(), ValidationError> {
+    let dir = out_dir.join("work-precision");
+    let md = dir.join("work-precision.md");
+    let svg = dir.join("work-precision.svg");
+    let (Ok(text), Ok(svg_text)) = (std::fs::read_to_string(&md), std::fs::read_to_string(&svg))
+    else {
+        return Ok(());
+    };
+    body.heading(1, "Work-precision study");
+    body.para(
+        "Error against time of the finite-volume routes on the Fig. 5 cycle (grids, grading, \
+         CVODE tolerances, the exact semi-discrete path and Richardson extrapolation), written \
+         by `etact-work-precision --out DIR/work-precision`; the full table is \
+         work-precision/work-precision.md and .csv.",
+    );
+    let findings: Vec<String> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("## Findings"))
+        .skip(1)
+        .take_while(|l| !l.starts_with("## "))
+        .filter_map(|l| l.strip_prefix("- "))
+        .map(|l| l.replace("\\[", "[").replace("\\]", "]").replace('`', ""))
+        .collect();
+    body.list(findings);
+    body.push(crate::doc::Block::Figure {
+        svg_file: "work-precision/work-precision.svg".into(),
+        csv_file: "work-precision/work-precision.csv".into(),
+        svg: svg_text,
+        caption: "Largest error over the cycle against wall time, log–log, one line per grid."
+            .into(),
+    });
+    Ok(())
+}

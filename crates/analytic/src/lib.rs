@@ -26,6 +26,6 @@ mod special;
 mod steady;
 
 pub use error::AnalyticError;
-pub use model::{AnalyticModel, AnalyticOptions, PeriodicState};
+pub use model::{AnalyticModel, AnalyticOptions, MAX_MODES, PeriodicState};
 pub use modes::{Mode, ModeGeometry, prufer_phase};
 pub use steady::SteadyState;

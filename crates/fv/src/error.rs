@@ -64,6 +64,18 @@ pub enum FvError {
         /// The constructor that failed, e.g. `"SUNBandMatrix"`.
         call: &'static str,
     },
+    /// A grid that would need more memory than the solver allows.
+    #[error("{what} of {size} exceeds the limit of {limit}: {why}")]
+    TooLarge {
+        /// What is too large, e.g. `"finite-volume grid (cells)"`.
+        what: &'static str,
+        /// Its size.
+        size: f64,
+        /// The largest size accepted.
+        limit: usize,
+        /// Why there is a limit, and what to change.
+        why: &'static str,
+    },
     /// The eigensolver of the exact-in-time path did not converge.
     #[error("symmetric tridiagonal eigensolver failed on {unknowns} unknowns")]
     Eigen {

@@ -36,6 +36,7 @@ use etact_actuator::SineSchedule;
 
 use crate::error::FvError;
 use crate::grid::System;
+use crate::options::MAX_EXACT_UNKNOWNS;
 use crate::plan::Plan;
 
 /// Relative size, against the largest steady rise, below which the skipped tail of a
@@ -64,6 +65,15 @@ pub(crate) struct Modes {
 impl Modes {
     pub fn new(sys: &System) -> Result<Self, FvError> {
         let n = sys.len();
+        if n > MAX_EXACT_UNKNOWNS {
+            return Err(FvError::TooLarge {
+                what: "exact-in-time path (unknowns)",
+                size: n as f64,
+                limit: MAX_EXACT_UNKNOWNS,
+                why: "its eigendecomposition stores two dense N×N matrices (16·N² bytes, \
+                      2 GiB at the limit); use CVODE or fewer cells",
+            });
+        }
         let kd = sys.k_diag();
         let d: Vec<f64> = sys.cap.iter().map(|c| 1.0 / c.sqrt()).collect();
         let diag = Col::<f64>::from_fn(n, |i| kd[i] * d[i] * d[i]);

@@ -55,11 +55,12 @@ impl System {
     /// `grading` (width at the shuttle / width at the anchor), the shuttle uniform with
     /// the even number of cells nearest to Ls/(Lb/n_b), at least 2.
     pub fn new(design: &Design, cells_per_beam: usize, grading: f64, half: bool) -> Self {
+        debug_assert!(cell_count(design, cells_per_beam) <= crate::options::MAX_CELLS as f64);
         let lb = design.beam_length;
         let ls = design.shuttle_length;
         let nb = cells_per_beam;
         let nominal = lb / nb as f64;
-        let ns = 2 * ((ls / (2.0 * nominal)).round() as usize).max(1);
+        let ns = shuttle_cells(ls, nominal) as usize;
         // Left beam widths, growing from the anchor by the ratio r per cell.
         let mut beam_w = Vec::with_capacity(nb);
         if grading == 1.0 {
@@ -398,4 +399,16 @@ pub(crate) struct Reduced {
     pub shuttle_mid: f64,
     pub max: f64,
     pub segment_rise: [f64; MAX_SEGMENTS],
+}
+
+/// Number of shuttle cells for a nominal beam cell width: the even number nearest to
+/// Ls/nominal, at least 2 (as f64, so that an absurd count cannot wrap).
+fn shuttle_cells(ls: f64, nominal: f64) -> f64 {
+    2.0 * (ls / (2.0 * nominal)).round().max(1.0)
+}
+
+/// Number of cells of the whole grid of `design` with `cells_per_beam` cells per beam.
+pub(crate) fn cell_count(design: &Design, cells_per_beam: usize) -> f64 {
+    let nominal = design.beam_length / cells_per_beam as f64;
+    2.0 * cells_per_beam as f64 + shuttle_cells(design.shuttle_length, nominal)
 }

@@ -85,5 +85,8 @@ mod solver;
 
 pub use cvode::SolverStats;
 pub use error::FvError;
-pub use options::{DEFAULT_CELLS_PER_BEAM, FvOptions, MAX_CELLS_PER_BEAM, default_cells_per_beam};
+pub use options::{
+    DEFAULT_CELLS_PER_BEAM, FvOptions, MAX_CELLS, MAX_CELLS_PER_BEAM, MAX_EXACT_UNKNOWNS,
+    default_cells_per_beam,
+};
 pub use solver::{EnergyBudget, FvSolver, PeriodicState, SteadyState};

@@ -16,6 +16,18 @@ pub fn default_cells_per_beam() -> usize {
 /// Largest number of cells per beam accepted.
 pub const MAX_CELLS_PER_BEAM: usize = 1_000_000;
 
+/// Largest number of cells of the whole grid (beams and shuttle). CVODE's band storage
+/// and work vectors take a few dozen doubles per cell, so this bounds its memory to
+/// about 1 GiB. The shuttle gets as many cells as its length holds at the beam's cell
+/// size, so a shuttle much longer than the beams can reach this limit with few cells
+/// per beam.
+pub const MAX_CELLS: usize = 4_000_000;
+
+/// Largest number of unknowns of the exact-in-time path: its eigendecomposition stores
+/// two dense N×N matrices (the eigenvectors and the mode shapes), 16·N² bytes, which
+/// this limit keeps below 2 GiB.
+pub const MAX_EXACT_UNKNOWNS: usize = 11_585;
+
 /// Grid and integrator settings. `FvOptions::default()` is the documented default of
 /// every field; [`FvOptions::validate`] checks the ranges.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -103,6 +115,24 @@ impl FvOptions {
             if !(h.is_finite() && h > 0.0 && h <= 1.0) {
                 return Err(bad("initial_step", h, "(0, 1] s"));
             }
+        }
+        Ok(())
+    }
+}
+
+impl FvOptions {
+    /// Checks that the grid of `design` with these options stays within [`MAX_CELLS`],
+    /// before anything is allocated.
+    pub fn validate_grid(&self, design: &etact_actuator::Design) -> Result<(), FvError> {
+        let cells = crate::grid::cell_count(design, self.cells_per_beam);
+        if cells > MAX_CELLS as f64 {
+            return Err(FvError::TooLarge {
+                what: "finite-volume grid (cells)",
+                size: cells,
+                limit: MAX_CELLS,
+                why: "the shuttle gets cells of the beam's size, Ls/(Lb/cells_per_beam) of \
+                      them; use fewer cells per beam",
+            });
         }
         Ok(())
     }

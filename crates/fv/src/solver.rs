@@ -78,6 +78,7 @@ impl FvSolver {
     /// Builds the grid and the semi-discrete system of `design`.
     pub fn new(design: &Design, options: &FvOptions) -> Result<Self, FvError> {
         options.validate()?;
+        options.validate_grid(design)?;
         let sys = System::new(
             design,
             options.cells_per_beam,

@@ -42,7 +42,7 @@ fn a_grid_beyond_the_cell_limit_is_refused_before_allocation() {
     // The largest accepted number of cells per beam is within the limit on its own.
     let d = Params::paper_v();
     let d = Design::new(&d).unwrap();
-    assert!(2 * MAX_CELLS_PER_BEAM < MAX_CELLS);
+    const { assert!(2 * MAX_CELLS_PER_BEAM < MAX_CELLS) };
     assert!(FvSolver::new(&d, &opts(2, true)).is_ok());
 }
 

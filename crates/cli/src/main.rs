@@ -18,7 +18,7 @@ use etact_actuator::{
 };
 use etact_analytic::{AnalyticModel, AnalyticOptions};
 use etact_frame::{FrameMechanics, FrameOptions, FrameSummary, frame_summary};
-use etact_fv::{FvOptions, FvSolver, SolverStats};
+use etact_fv::{FvError, FvOptions, FvSolver, SolverStats};
 use etact_validation::ValidateArgs;
 use serde_json::json;
 
@@ -241,6 +241,19 @@ fn input_error(e: impl Display) -> Failure {
     }
 }
 
+/// FV errors: settings, times, drives and sizes the solver refuses are bad input (2);
+/// a failure while solving is 1.
+fn fv_error(e: FvError) -> Failure {
+    match e {
+        FvError::InvalidOption { .. }
+        | FvError::InvalidTime { .. }
+        | FvError::InvalidSchedule { .. }
+        | FvError::InvalidPulseTrain { .. }
+        | FvError::TooLarge { .. } => input_error(e),
+        e => solver_error(e),
+    }
+}
+
 fn solver_error(e: impl Display) -> Failure {
     Failure {
         code: 1,
@@ -316,7 +329,7 @@ impl Thermal {
                     opts.atol = a;
                 }
                 Ok(Self::Fv(Box::new(
-                    FvSolver::new(design, &opts).map_err(input_error)?,
+                    FvSolver::new(design, &opts).map_err(fv_error)?,
                 )))
             }
         }
@@ -330,9 +343,7 @@ impl Thermal {
         match self {
             Self::Analytic(m) => Ok((m.samples_with(schedule, times).map_err(input_error)?, None)),
             Self::Fv(s) => {
-                let (samples, stats) = s
-                    .solve_cvode_schedule(schedule, times)
-                    .map_err(solver_error)?;
+                let (samples, stats) = s.solve_cvode_schedule(schedule, times).map_err(fv_error)?;
                 Ok((samples, Some(stats)))
             }
         }
@@ -350,7 +361,7 @@ impl Thermal {
                 Ok((p.peak, p.residual))
             }
             Self::Fv(s) => {
-                let p = s.periodic(period, duty).map_err(solver_error)?;
+                let p = s.periodic(period, duty).map_err(fv_error)?;
                 Ok((p.peak, p.residual))
             }
         }
@@ -373,7 +384,7 @@ impl Thermal {
                 Ok((sample, tau))
             }
             Self::Fv(s) => {
-                let rates = s.decay_rates().map_err(solver_error)?;
+                let rates = s.decay_rates().map_err(fv_error)?;
                 Ok((s.steady_state().sample, 1.0 / rates[0]))
             }
         }
@@ -386,7 +397,7 @@ impl Thermal {
         match self {
             Self::Analytic(m) => Ok((m.samples(times).map_err(input_error)?, None)),
             Self::Fv(s) => {
-                let (samples, stats) = s.solve_cvode(times).map_err(solver_error)?;
+                let (samples, stats) = s.solve_cvode(times).map_err(fv_error)?;
                 Ok((samples, Some(stats)))
             }
         }
@@ -733,7 +744,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let design = load_design(&input)?;
             let profile: Profile = match Thermal::new(&design, &solver)? {
                 Thermal::Analytic(mut m) => m.profile(time, points).map_err(input_error)?,
-                Thermal::Fv(s) => s.profile(time).map_err(solver_error)?,
+                Thermal::Fv(s) => s.profile(time).map_err(fv_error)?,
             };
             match format {
                 Format::Csv => profile.write_csv(&mut out).map_err(solver_error)?,
@@ -760,7 +771,7 @@ fn summarise(
         Thermal::Fv(s) => {
             let mech = Mechanics::closed_form(design);
             let steady = s.steady_state().sample;
-            let rates = s.decay_rates().map_err(solver_error)?;
+            let rates = s.decay_rates().map_err(fv_error)?;
             let n = modes.min(rates.len());
             let eigen: Vec<f64> = rates[..n]
                 .iter()
@@ -849,7 +860,7 @@ fn frame_mechanics(
 fn fv_rise_time(s: &FvSolver, steady_mean: f64) -> Result<(f64, SolverStats), Failure> {
     let th = s.heating_time();
     let times = uniform_times(th, 4001);
-    let (samples, stats) = s.solve_cvode(&times).map_err(solver_error)?;
+    let (samples, stats) = s.solve_cvode(&times).map_err(fv_error)?;
     let crossing = |level: f64| -> Result<f64, Failure> {
         let target = level * steady_mean;
         for w in samples.windows(2) {

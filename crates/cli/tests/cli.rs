@@ -184,6 +184,12 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
     assert_bad(&["simulate", "--samples", "100000000000"], &["--samples"]);
     assert_bad(&["profile", "--time", "nan"], &["--time"]);
     assert_bad(&["summary", "--rtol", "1e-6"], &["--solver fv only"]);
+    // The FV eigenvalues need the exact path, whose dense eigenvectors are refused
+    // beyond 2 GiB before anything is allocated.
+    assert_bad(
+        &["summary", "--solver", "fv", "--cells-per-beam", "20000"],
+        &["exceeds the limit"],
+    );
     assert_bad(&["frobnicate"], &["unrecognized subcommand"]);
     let dir = std::env::temp_dir().join(format!("etact-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

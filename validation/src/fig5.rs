@@ -7,10 +7,10 @@ use etact_actuator::{Mechanics, Medium, Params, Shape, Trajectory, uniform_times
 use etact_fv::{FvOptions, FvSolver};
 
 use crate::cases::{self, medium_name, shape_name};
-use crate::doc::{Block, Document};
+use crate::doc::Document;
 use crate::error::ValidationError;
 use crate::output::{Csv, OutDir};
-use crate::plot::{BLUE, Chart, Legend, RED, Series, Stroke, light};
+use crate::plot::{BLUE, Chart, Legend, RED, push_analytic_fv_pair, write_figure};
 use crate::{Criterion, Resolution};
 
 /// Largest allowed |analytical − FV| of the shuttle-centre rise over the cycle [K].
@@ -161,34 +161,12 @@ pub(crate) fn build(
             } else {
                 (&run.analytic.displacement_m, &run.fv.displacement_m, 1e6)
             };
-            let pts = |v: &[f64]| -> Vec<(f64, f64)> {
-                time_s
-                    .iter()
-                    .zip(v)
-                    .map(|(t, y)| (t * 1e3, y * scale))
-                    .collect()
-            };
-            // FV first, wide and light, so the dashed analytical curve stays visible on top.
-            series.push(Series::new(
-                format!("{m}, FV (CVODE)"),
-                pts(f),
-                light(color, 0.55),
-                Stroke::Wide,
-            ));
-            series.push(Series::new(
-                format!("{m}, analytical"),
-                pts(a),
-                color,
-                Stroke::Dashed,
-            ));
             let unit = if temperature {
                 "rise_K"
             } else {
                 "displacement_m"
             };
-            csv = csv
-                .column(&format!("{m}_analytic_{unit}"), a.clone())
-                .column(&format!("{m}_fv_{unit}"), f.clone());
+            csv = push_analytic_fv_pair(&mut series, csv, m, &time_s, (a, f), scale, unit, color);
             let d = diff(a, f);
             let case = format!("{} shape, {m}", shape_name(shape));
             if temperature {
@@ -244,18 +222,16 @@ pub(crate) fn build(
             series,
             legend: Legend::UpperRight,
         };
-        let svg = chart.render(720, 440)?;
-        out.write(&format!("{name}.svg"), svg.as_bytes())?;
-        out.write(&format!("{name}.csv"), csv.render().as_bytes())?;
-        doc.push(Block::Figure {
-            svg_file: format!("{name}.svg"),
-            csv_file: format!("{name}.csv"),
-            svg,
-            caption: format!(
+        doc.push(write_figure(
+            out,
+            &chart,
+            (720, 440),
+            &csv,
+            format!(
                 "Fig. 5{letter}. {what} of the {} actuator; dashed analytical, wide solid FV (CVODE).",
                 shape_name(shape)
             ),
-        });
+        )?);
         if temperature {
             doc.table(
                 &[

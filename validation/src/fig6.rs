@@ -7,10 +7,10 @@ use etact_fv::{FvOptions, FvSolver};
 
 use crate::Resolution;
 use crate::cases::{self, medium_name, shape_name};
-use crate::doc::{Block, Document};
+use crate::doc::Document;
 use crate::error::ValidationError;
 use crate::output::{Csv, OutDir};
-use crate::plot::{BLUE, Chart, GREEN, Legend, ORANGE, RED, Series, Stroke};
+use crate::plot::{BLUE, Chart, GREEN, Legend, ORANGE, RED, Series, Stroke, write_figure};
 
 /// Highest voltage of the maps [V].
 const U_MAX: f64 = 10.0;
@@ -226,15 +226,13 @@ pub(crate) fn build(
             series,
             legend: Legend::UpperLeft,
         };
-        let svg = chart.render(720, 440)?;
-        out.write(&format!("{name}.svg"), svg.as_bytes())?;
-        out.write(&format!("{name}.csv"), csv.render().as_bytes())?;
-        doc.push(Block::Figure {
-            svg_file: format!("{name}.svg"),
-            csv_file: format!("{name}.csv"),
-            svg,
-            caption: format!("{title}. FV points in fig6_fv_points.csv."),
-        });
+        doc.push(write_figure(
+            out,
+            &chart,
+            (720, 440),
+            &csv,
+            format!("{title}. FV points in fig6_fv_points.csv."),
+        )?);
     }
     let at5: Vec<String> = combos
         .iter()

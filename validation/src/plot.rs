@@ -211,3 +211,63 @@ impl Chart {
         Ok(svg)
     }
 }
+
+/// Renders `chart` at `width × height`, writes `<stem>.svg` and the curves as
+/// `<stem>.csv` beside it (stem: the chart's file name without `.svg`), and returns the
+/// report block.
+pub(crate) fn write_figure(
+    out: &mut crate::output::OutDir,
+    chart: &Chart,
+    (width, height): (u32, u32),
+    csv: &crate::output::Csv,
+    caption: String,
+) -> Result<crate::doc::Block, ValidationError> {
+    let stem = chart.file.trim_end_matches(".svg");
+    let (svg_file, csv_file) = (format!("{stem}.svg"), format!("{stem}.csv"));
+    let svg = chart.render(width, height)?;
+    out.write(&svg_file, svg.as_bytes())?;
+    out.write(&csv_file, csv.render().as_bytes())?;
+    Ok(crate::doc::Block::Figure {
+        svg_file,
+        csv_file,
+        svg,
+        caption,
+    })
+}
+
+/// The analytical (dashed) and FV (wide, light, drawn first so the dashed curve stays
+/// visible) curves of one quantity against time in ms, and their CSV columns
+/// `<label>_analytic_<unit>` and `<label>_fv_<unit>`.
+#[allow(clippy::too_many_arguments)] // one argument per part of the pair's description
+pub(crate) fn push_analytic_fv_pair(
+    series: &mut Vec<Series>,
+    csv: crate::output::Csv,
+    label: &str,
+    time_s: &[f64],
+    (analytic, fv): (&[f64], &[f64]),
+    scale: f64,
+    unit: &str,
+    color: RGBColor,
+) -> crate::output::Csv {
+    let pts = |v: &[f64]| -> Vec<(f64, f64)> {
+        time_s
+            .iter()
+            .zip(v)
+            .map(|(t, y)| (t * 1e3, y * scale))
+            .collect()
+    };
+    series.push(Series::new(
+        format!("{label}, FV (CVODE)"),
+        pts(fv),
+        light(color, 0.55),
+        Stroke::Wide,
+    ));
+    series.push(Series::new(
+        format!("{label}, analytical"),
+        pts(analytic),
+        color,
+        Stroke::Dashed,
+    ));
+    csv.column(&format!("{label}_analytic_{unit}"), analytic.to_vec())
+        .column(&format!("{label}_fv_{unit}"), fv.to_vec())
+}

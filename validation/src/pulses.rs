@@ -12,11 +12,14 @@ use etact_analytic::AnalyticModel;
 use etact_fv::{FvOptions, FvSolver};
 
 use crate::cases::{self, medium_name, shape_name};
-use crate::doc::{Block, Document};
+use crate::doc::Document;
 use crate::error::ValidationError;
 use crate::fig5::{DISPLACEMENT_LIMIT_REL, TEMPERATURE_LIMIT_K, verdict};
 use crate::output::{Csv, OutDir};
-use crate::plot::{BLUE, Chart, GREEN, Legend, ORANGE, RED, Series, Stroke, light};
+use crate::plot::{
+    BLUE, Chart, GREEN, Legend, ORANGE, RED, Series, Stroke, light, push_analytic_fv_pair,
+    write_figure,
+};
 use crate::{Criterion, Resolution};
 
 /// Period T of the pulse train \[s\].
@@ -200,28 +203,7 @@ fn pulse_train(
                     "displacement_m",
                 )
             };
-            let pts = |v: &[f64]| -> Vec<(f64, f64)> {
-                time_s
-                    .iter()
-                    .zip(v)
-                    .map(|(t, y)| (t * 1e3, y * scale))
-                    .collect()
-            };
-            series.push(Series::new(
-                format!("{m}, FV (CVODE)"),
-                pts(f),
-                light(color, 0.55),
-                Stroke::Wide,
-            ));
-            series.push(Series::new(
-                format!("{m}, analytical"),
-                pts(a),
-                color,
-                Stroke::Dashed,
-            ));
-            csv = csv
-                .column(&format!("{m}_analytic_{unit}"), a.clone())
-                .column(&format!("{m}_fv_{unit}"), f.clone());
+            csv = push_analytic_fv_pair(&mut series, csv, m, &time_s, (a, f), scale, unit, color);
         }
         let what = if temperature {
             "shuttle-centre temperature rise"
@@ -243,17 +225,15 @@ fn pulse_train(
             series,
             legend: Legend::AboveRight,
         };
-        let svg = chart.render(720, 440)?;
-        out.write(&format!("{name}.svg"), svg.as_bytes())?;
-        out.write(&format!("{name}.csv"), csv.render().as_bytes())?;
-        doc.push(Block::Figure {
-            svg_file: format!("{name}.svg"),
-            csv_file: format!("{name}.csv"),
-            svg,
-            caption: format!(
+        doc.push(write_figure(
+            out,
+            &chart,
+            (720, 440),
+            &csv,
+            format!(
                 "Pulse train ({letter}). {what} of the V actuator; dashed analytical, wide solid FV (CVODE)."
             ),
-        });
+        )?);
     }
     doc.table(
         &[
@@ -427,17 +407,15 @@ fn accumulation(out: &mut OutDir, doc: &mut Document) -> Result<(), ValidationEr
         series,
         legend: Legend::MiddleRight,
     };
-    let svg = chart.render(720, 480)?;
-    out.write("accumulation.svg", svg.as_bytes())?;
-    out.write("accumulation.csv", csv.render().as_bytes())?;
-    doc.push(Block::Figure {
-        svg_file: "accumulation.svg".into(),
-        csv_file: "accumulation.csv".into(),
-        svg,
-        caption: "Accumulation. Per-cycle peak and residual beam-mean rise (markers) and the \
+    doc.push(write_figure(
+        out,
+        &chart,
+        (720, 480),
+        &csv,
+        "Accumulation. Per-cycle peak and residual beam-mean rise (markers) and the \
                   periodic steady state (dashed analytical, wide solid FV)."
             .into(),
-    });
+    )?);
     doc.table(
         &[
             "medium",
@@ -600,18 +578,16 @@ fn frequency(
         series,
         legend: Legend::UpperRight,
     };
-    let svg = chart.render(720, 480)?;
-    out.write("max_frequency.svg", svg.as_bytes())?;
-    out.write("max_frequency.csv", csv.render().as_bytes())?;
     out.write("max_frequency_fv.csv", fv_csv.render().as_bytes())?;
-    doc.push(Block::Figure {
-        svg_file: "max_frequency.svg".into(),
-        csv_file: "max_frequency.csv".into(),
-        svg,
-        caption: "Maximum operating frequency. Lines analytical, markers FV (their values in \
+    doc.push(write_figure(
+        out,
+        &chart,
+        (720, 480),
+        &csv,
+        "Maximum operating frequency. Lines analytical, markers FV (their values in \
                   max_frequency_fv.csv)."
             .into(),
-    });
+    )?);
     doc.table(
         &[
             "case",

@@ -4,10 +4,10 @@
 use etact_actuator::{Medium, Params, Shape};
 
 use crate::cases::{self, medium_name};
-use crate::doc::{Block, Document};
+use crate::doc::Document;
 use crate::error::ValidationError;
 use crate::output::{Csv, OutDir};
-use crate::plot::{BLUE, Chart, GREEN, Legend, ORANGE, RED, Series, Stroke};
+use crate::plot::{BLUE, Chart, GREEN, Legend, ORANGE, RED, Series, Stroke, write_figure};
 use crate::{Resolution, Statement};
 
 /// Cross-sections of Fig. 9: (label, b [m], h0 [m]).
@@ -96,9 +96,6 @@ pub(crate) fn build(
         series,
         legend: Legend::UpperLeft,
     };
-    let svg = chart.render(720, 440)?;
-    out.write("fig9.svg", svg.as_bytes())?;
-    out.write("fig9.csv", csv.render().as_bytes())?;
     doc.heading(1, "Fig. 9 — rise time vs beam length");
     doc.para(format!(
         "Rise time t_r: 10 %–90 % of the steady beam-mean rise on heating, from the closed-form \
@@ -111,13 +108,13 @@ pub(crate) fn build(
         LB_RANGE.0 * 1e6,
         LB_RANGE.1 * 1e6
     ));
-    doc.push(Block::Figure {
-        svg_file: "fig9.svg".into(),
-        csv_file: "fig9.csv".into(),
-        svg,
-        caption: "Fig. 9. Rise time against beam length, two cross-sections, vacuum and air."
-            .into(),
-    });
+    doc.push(write_figure(
+        out,
+        &chart,
+        (720, 440),
+        &csv,
+        "Fig. 9. Rise time against beam length, two cross-sections, vacuum and air.".into(),
+    )?);
     let all_increasing = curves.iter().all(|(_, _, t)| increasing(t));
     let first_last: Vec<String> = curves
         .iter()
@@ -251,9 +248,6 @@ pub(crate) fn build(
         series,
         legend: Legend::UpperLeft,
     };
-    let svg = chart.render(720, 440)?;
-    out.write("fig10.svg", svg.as_bytes())?;
-    out.write("fig10.csv", csv.render().as_bytes())?;
     doc.heading(1, "Fig. 10 — rise time vs b/h0 at constant area");
     doc.para(format!(
         "Cross-section b·h0 = 20 µm² held fixed, b = √(20 µm²·r), h0 = √(20 µm²/r) for r = b/h0 \
@@ -264,13 +258,13 @@ pub(crate) fn build(
          H = h1/(m·h0); in air also through ε0 = ka·S_F/(b·ha).",
         RATIO_RANGE.0, RATIO_RANGE.1
     ));
-    doc.push(Block::Figure {
-        svg_file: "fig10.svg".into(),
-        csv_file: "fig10.csv".into(),
-        svg,
-        caption: "Fig. 10. Rise time against b/h0 at constant cross-section, vacuum and air."
-            .into(),
-    });
+    doc.push(write_figure(
+        out,
+        &chart,
+        (720, 440),
+        &csv,
+        "Fig. 10. Rise time against b/h0 at constant cross-section, vacuum and air.".into(),
+    )?);
     let ok = curves10.iter().all(|(_, t)| increasing(t));
     let detail = curves10
         .iter()

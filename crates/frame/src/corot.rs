@@ -188,14 +188,7 @@ impl FrameModel {
         field: &FrameField,
         load: f64,
     ) -> Result<FrameResult, FrameError> {
-        self.check_field(field)?;
-        if !load.is_finite() {
-            return Err(FrameError::InvalidOption {
-                name: "load",
-                value: load,
-                range: "finite",
-            });
-        }
+        self.check_inputs(field, load)?;
         let tip_v = self.tip_v();
         let shift = self.shuttle_end_shift(field);
         let per_beam = -load / self.beams;

@@ -335,6 +335,18 @@ impl FrameModel {
         }
     }
 
+    /// Checks a field and a load before a solve.
+    pub(crate) fn check_inputs(&self, field: &FrameField, load: f64) -> Result<(), FrameError> {
+        if !load.is_finite() {
+            return Err(FrameError::InvalidOption {
+                name: "load",
+                value: load,
+                range: "finite",
+            });
+        }
+        self.check_field(field)
+    }
+
     pub(crate) fn check_field(&self, field: &FrameField) -> Result<(), FrameError> {
         if field.element_rise.len() != self.elements.len() {
             return Err(FrameError::RiseCount {
@@ -493,14 +505,7 @@ impl FrameModel {
     /// solves (thermal load; unit tip force; thermal load with the tip held at y = 0), so
     /// that F_b = K·y_free is a check, not an identity of the code.
     pub fn solve_linear(&self, field: &FrameField, load: f64) -> Result<FrameResult, FrameError> {
-        self.check_field(field)?;
-        if !load.is_finite() {
-            return Err(FrameError::InvalidOption {
-                name: "load",
-                value: load,
-                range: "finite",
-            });
-        }
+        self.check_inputs(field, load)?;
         let k = self.stiffness_matrix();
         let n = self.dofs();
         let tip_u = n - 3;

@@ -66,7 +66,8 @@ enum Command {
         #[arg(long)]
         shuttle_expansion: bool,
     },
-    /// Time response over heating (drive.heating_time) then cooling (drive.cooling_time).
+    /// Time response to the drive: by default heating for drive.heating_time, then cooling
+    /// for drive.cooling_time; any drive.waveform (pulse train, piecewise, sine) otherwise.
     Simulate {
         #[command(flatten)]
         input: Input,

@@ -48,6 +48,17 @@ pub(crate) struct System {
     pub g_interface: (f64, f64),
     /// Straight segments of the left beam, arc coordinate from the anchor \[m\].
     pub segments: Vec<(f64, f64)>,
+    /// How each segment's mean is integrated from the cell values (computed once).
+    segment_plans: Vec<SegmentPlan>,
+}
+
+/// Quadrature of one beam segment: the cells it covers whole, and the cut cells with
+/// the length of their part inside and that part's midpoint offset from the cell centre.
+#[derive(Debug, Clone, PartialEq)]
+struct SegmentPlan {
+    whole: std::ops::Range<usize>,
+    cut: Vec<(usize, f64, f64)>,
+    length: f64,
 }
 
 impl System {
@@ -131,7 +142,7 @@ impl System {
         let g_right = if half { 0.0 } else { half_g(n - 1) };
         let g_interface = (half_g(nb - 1), half_g(nb));
         let segments = design.segments.iter().map(|s| (s.start, s.end)).collect();
-        Self {
+        let mut system = Self {
             lb,
             total_length,
             n_beam: nb,
@@ -146,7 +157,38 @@ impl System {
             loss,
             source,
             g_interface,
+            segment_plans: Vec::new(),
             segments,
+        };
+        system.segment_plans = system
+            .segments
+            .iter()
+            .map(|&(a, b)| system.segment_plan(a, b))
+            .collect();
+        system
+    }
+
+    /// The quadrature of the beam interval \[a, b\]: whole cells and cut cells.
+    fn segment_plan(&self, a: f64, b: f64) -> SegmentPlan {
+        let mut whole: Option<(usize, usize)> = None;
+        let mut cut = Vec::new();
+        let mut left = 0.0;
+        for (i, &w) in self.width[..self.n_beam].iter().enumerate() {
+            let right = left + w;
+            let (lo, hi) = (a.max(left), b.min(right));
+            if hi > lo {
+                if lo == left && hi == right {
+                    whole = Some(whole.map_or((i, i + 1), |(first, _)| (first, i + 1)));
+                } else {
+                    cut.push((i, hi - lo, 0.5 * (lo + hi) - self.centre[i]));
+                }
+            }
+            left = right;
+        }
+        SegmentPlan {
+            whole: whole.map_or(0..0, |(first, end)| first..end),
+            cut,
+            length: b - a,
         }
     }
 
@@ -242,8 +284,8 @@ impl System {
         let mid = self.shuttle_mid(theta);
         let max = self.max_rise(theta, mid);
         let mut segment_rise = [0.0; MAX_SEGMENTS];
-        for (s, out) in self.segments.iter().zip(segment_rise.iter_mut()) {
-            *out = self.segment_mean(theta, s.0, s.1);
+        for (plan, out) in self.segment_plans.iter().zip(segment_rise.iter_mut()) {
+            *out = self.segment_mean(theta, plan);
         }
         Reduced {
             beam_mean,
@@ -338,7 +380,7 @@ impl System {
     /// piecewise-linear reconstruction θ_i + σ_i(x − x_i) in each cell, whose slopes σ_i
     /// are central differences of the node values (anchor and interface included). Over
     /// whole cells it is the cell sum Σθ_i·w_i; in a cut cell it is second order.
-    fn segment_mean(&self, theta: &[f64], a: f64, b: f64) -> f64 {
+    fn segment_mean(&self, theta: &[f64], plan: &SegmentPlan) -> f64 {
         let nb = self.n_beam;
         let (g1, g2) = self.g_interface;
         let interface = (g1 * theta[nb - 1] + g2 * theta[nb]) / (g1 + g2);
@@ -351,25 +393,18 @@ impl System {
                 (self.centre[i as usize], theta[i as usize])
             }
         };
-        let mut integral = 0.0;
-        let mut left = 0.0;
-        for (i, (&w, &th)) in self.width[..nb].iter().zip(theta).enumerate() {
-            let right = left + w;
-            let lo = a.max(left);
-            let hi = b.min(right);
-            if hi > lo {
-                if lo == left && hi == right {
-                    integral += th * w;
-                } else {
-                    let (xm, ym) = node(i as isize - 1);
-                    let (xp, yp) = node(i as isize + 1);
-                    let slope = (yp - ym) / (xp - xm);
-                    integral += (hi - lo) * (th + slope * (0.5 * (lo + hi) - self.centre[i]));
-                }
-            }
-            left = right;
+        let mut integral: f64 = theta[plan.whole.clone()]
+            .iter()
+            .zip(&self.width[plan.whole.clone()])
+            .map(|(t, w)| t * w)
+            .sum();
+        for &(i, len, offset) in &plan.cut {
+            let (xm, ym) = node(i as isize - 1);
+            let (xp, yp) = node(i as isize + 1);
+            let slope = (yp - ym) / (xp - xm);
+            integral += len * (theta[i] + slope * offset);
         }
-        integral / (b - a)
+        integral / plan.length
     }
 
     /// The field over the whole actuator: positions (anchors, cell centres) and values.

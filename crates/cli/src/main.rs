@@ -461,8 +461,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let mut warnings = validity_warnings(&design, summary.steady.max_rise_k);
             if frame.buckling_ratio > 1.0 {
                 warnings.push(format!(
-                    "axial force {:.3e} N is {:.2} times the Euler load of a clamped–guided beam: the beams may buckle and linear theory does not hold",
-                    frame.axial_force_n, frame.buckling_ratio
+                    "axial force {:.3e} N in each beam is {:.2} times the Euler load of a straight clamped–guided column; the frame's own buckling eigenvalue puts it at {:.2} of the critical load{}",
+                    frame.axial_force_n,
+                    frame.buckling_ratio,
+                    frame.frame_buckling_ratio,
+                    if frame.frame_buckling_ratio >= 1.0 {
+                        ": the beams buckle and linear theory does not hold"
+                    } else {
+                        " (the beam's shape restrains its sway), so it does not buckle, but the axial force is large enough to matter: compare --mechanics nonlinear"
+                    }
                 ));
             }
             for w in &warnings {
@@ -484,6 +491,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 });
                 value["axial_force_N"] = json!(frame.axial_force_n);
                 value["buckling_ratio"] = json!(frame.buckling_ratio);
+                value["frame_buckling_ratio"] = json!(frame.frame_buckling_ratio);
                 value["warnings"] = json!(warnings);
                 writeln!(
                     out,
@@ -495,10 +503,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 print_summary(&mut out, &design, &summary, stats.as_ref()).map_err(solver_error)?;
                 writeln!(
                     out,
-                    "  {:<34} {:>14.4e} N (buckling ratio {:.4})",
+                    "  {:<34} {:>14.4e} N (Euler ratio {:.4}, frame buckling ratio {:.4})",
                     "axial force in a beam (compression)",
                     frame.axial_force_n,
-                    frame.buckling_ratio
+                    frame.buckling_ratio,
+                    frame.frame_buckling_ratio
                 )
                 .map_err(solver_error)?;
             }

@@ -19,15 +19,6 @@ pub enum Phase {
 }
 
 impl Phase {
-    /// The phase at time `t` \[s\] of a heating step of length `heating_time` \[s\].
-    pub fn at(t: f64, heating_time: f64) -> Self {
-        if t <= heating_time {
-            Phase::Heating
-        } else {
-            Phase::Cooling
-        }
-    }
-
     /// Lower-case name, as in the CSV and JSON output.
     pub fn name(self) -> &'static str {
         match self {

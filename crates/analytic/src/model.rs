@@ -333,16 +333,7 @@ impl AnalyticModel {
     /// Number of terms that bring the tail below half the tolerance at delay τ > 0,
     /// extending the computed modes if needed (capped at `max_modes`).
     fn terms_for(&mut self, tau: f64) -> usize {
-        if self.thresholds.last().is_some_and(|&t| t > tau) {
-            // Grow geometrically until the threshold is met or the cap is reached.
-            let mut want = self.terms.len();
-            while want < self.options.max_modes
-                && self.tail.threshold(want, 0.5 * self.options.tolerance) > tau
-            {
-                want = (want * 2).min(self.options.max_modes);
-            }
-            self.extend_to(want);
-        }
+        self.ensure_for(tau, 0.5 * self.options.tolerance);
         self.count_for(tau)
     }
 
@@ -353,17 +344,8 @@ impl AnalyticModel {
         (i + 1).min(self.terms.len())
     }
 
-    fn note_truncation(&mut self, n: usize, tau: f64) {
-        let (b, rate) = self.tail.at(n);
-        let bound = b * (-rate * tau).exp();
-        if bound > 0.5 * self.options.tolerance {
-            let cell = &self.truncation_excess;
-            cell.set(cell.get().max(bound));
-        }
-    }
-
-    /// Terms needed at delay τ for a tail below `tol`, extending the modes if needed
-    /// (capped at `max_modes`), and the thresholds table for that tolerance.
+    /// Extends the modes (geometrically, capped at `max_modes`) until their tail at delay
+    /// τ is below `tol`.
     fn ensure_for(&mut self, tau: f64, tol: f64) {
         let mut want = self.terms.len();
         while want < self.options.max_modes && self.tail.threshold(want, tol) > tau {
@@ -532,6 +514,9 @@ impl AnalyticModel {
         Ok(())
     }
 
+    /// Records where the series, cut at n terms (by `max_modes`), leaves a tail above
+    /// `tol` at delay τ; `factor` scales the bound to the output (e.g. the number of
+    /// superposed steps).
     fn note_bound(&self, n: usize, tau: f64, factor: f64, tol: f64) {
         let (b, rate) = self.tail.at(n);
         let bound = b * (-rate * tau).exp();
@@ -603,7 +588,7 @@ impl AnalyticModel {
             return 0.0;
         }
         let n = self.terms_for(tau);
-        self.note_truncation(n, tau);
+        self.note_bound(n, tau, 1.0, 0.5 * self.options.tolerance);
         self.steady_mean
             + self.terms[..n]
                 .iter()

@@ -124,57 +124,139 @@ pub struct OutputResponse {
     pub dc: f64,
 }
 
+/// How the design is driven for its frequency response.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FrequencyDrive {
+    /// A small sinusoid about the DC drive U0: U0 + u·cos 2πft. The heating, and every
+    /// output, respond at f; magnitudes per unit of u.
+    SmallSignal,
+    /// A pure AC drive of amplitude U0 and no DC: U0·cos 2πft. The heating
+    /// (U0²/2)(1 + cos 4πft) and every output respond at 2f (plus a mean); magnitudes
+    /// are the 2f amplitudes in the output's unit at U0. Exact with constant properties
+    /// only (the heating swings between 0 and its peak: no small signal).
+    Ac,
+}
+
+impl FrequencyDrive {
+    /// `"small-signal"` or `"ac"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::SmallSignal => "small-signal",
+            Self::Ac => "ac",
+        }
+    }
+}
+
+/// The displacement that a field oscillating at one frequency drives: the mechanics
+/// of the frequency response. The closed-form [`Mechanics`](crate::Mechanics) is
+/// quasi-static (no inertia); a frame model with mass and damping shows the resonance.
+pub trait DisplacementTransfer {
+    /// The complex shuttle displacement \[m\] for the complex mean rise of each beam
+    /// segment \[K\] oscillating at `frequency_hz` (≥ 0).
+    fn displacement(
+        &self,
+        segment_rise: &[Complex],
+        frequency_hz: f64,
+    ) -> Result<Complex, crate::ModelError>;
+}
+
+impl DisplacementTransfer for crate::Mechanics {
+    fn displacement(&self, segment_rise: &[Complex], _: f64) -> Result<Complex, crate::ModelError> {
+        let part = |f: fn(&Complex) -> f64| -> Vec<f64> { segment_rise.iter().map(f).collect() };
+        Ok(Complex::new(
+            self.free_displacement(&part(|c| c.re)),
+            self.free_displacement(&part(|c| c.im)),
+        ))
+    }
+}
+
 /// The small-signal frequency response of a design about its DC operating point, from
-/// a thermal model's transfer and the closed-form (linear) mechanics.
+/// a thermal model's transfer and a mechanics' displacement transfer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrequencyResponse {
-    /// The frequencies \[Hz\].
+    /// The drive frequencies \[Hz\].
     #[serde(rename = "frequency_Hz")]
     pub frequency_hz: Vec<f64>,
-    /// `"V"` or `"A"`: the drive unit of the magnitudes.
+    /// The drive: small signal about U0, or pure AC of amplitude U0.
+    pub drive: FrequencyDrive,
+    /// The frequencies of the responses \[Hz\]: the drive's (small signal), or twice
+    /// the drive's (pure AC).
+    #[serde(rename = "response_frequency_Hz")]
+    pub response_frequency_hz: Vec<f64>,
+    /// `"V"` or `"A"`: the drive unit.
     pub drive_unit: &'static str,
-    /// The DC operating point in that unit.
+    /// The DC operating point (small signal) or the AC amplitude, in that unit.
     pub operating_point: f64,
     /// The responses, keyed by [`FREQUENCY_OUTPUTS`] (in that order).
     pub outputs: Vec<(&'static str, OutputResponse)>,
-    /// The −3 dB cut-off of each output \[Hz\] (`None` for an output with no DC
-    /// response, e.g. the resistance with constant properties).
+    /// The −3 dB cut-off of each output \[Hz\] in drive frequency: the lowest frequency
+    /// where |H| falls to |H(0)|/√2 (a mechanical resonance above may rise past it
+    /// again); `None` for an output with no DC response (e.g. the resistance with
+    /// constant properties).
     pub cutoff_hz: Vec<(&'static str, Option<f64>)>,
     /// The phase at each cut-off \[°\].
     pub phase_at_cutoff_deg: Vec<(&'static str, Option<f64>)>,
 }
 
 /// The five outputs of a transfer, as complex numbers per unit of heating scale.
-fn outputs_of(t: &ThermalTransfer, mech: &crate::Mechanics) -> [Complex; 5] {
-    let seg = |f: fn(&Complex) -> f64| -> Vec<f64> { t.segment_rise.iter().map(f).collect() };
-    let y = Complex::new(
-        mech.free_displacement(&seg(|c| c.re)),
-        mech.free_displacement(&seg(|c| c.im)),
-    );
-    [
+fn outputs_of(
+    t: &ThermalTransfer,
+    mech: &dyn DisplacementTransfer,
+) -> Result<[Complex; 5], crate::ModelError> {
+    let y = mech.displacement(&t.segment_rise, t.frequency_hz)?;
+    Ok([
         t.beam_mean_rise,
         t.shuttle_mid_rise,
         t.max_rise,
         t.resistance,
         y,
-    ]
+    ])
+}
+
+/// The phase of `z` \[rad\] on the branch in (prev − 3π/2, prev + π/2]: from one
+/// frequency to the next the phase of a thermal low-pass, and of a mechanical resonance
+/// (which turns it by −180° within its bandwidth), falls; a zero (the U's) raises it
+/// gradually. A step across a sharp resonance is then taken as the fall it is.
+fn unwrapped(z: Complex, prev: f64) -> f64 {
+    let tau = 2.0 * std::f64::consts::PI;
+    let p = z.arg();
+    let low = prev - 1.5 * std::f64::consts::PI;
+    p + tau * (((low - p) / tau).floor() + 1.0)
+}
+
+fn out_of_range(field: &'static str, value: f64, range: &str) -> crate::ModelError {
+    crate::ModelError::input(crate::ParamError::OutOfRange {
+        field,
+        value,
+        range: range.into(),
+    })
 }
 
 impl FrequencyResponse {
-    /// The response of `model` at `frequencies` \[Hz\] (> 0), with the closed-form
-    /// mechanics of its design, per volt (voltage drive) or ampere (current drive)
-    /// about the DC drive: the transfer per unit heating scale times ds/dU = 2/U0.
+    /// The small-signal response of `model` at `frequencies` \[Hz\] (> 0), with the
+    /// closed-form (quasi-static) mechanics of its design; see [`Self::compute_with`].
     pub fn compute(
         model: &dyn crate::ThermalModel,
         frequencies: &[f64],
     ) -> Result<Self, crate::ModelError> {
+        let mech = crate::Mechanics::closed_form(model.design());
+        Self::compute_with(model, &mech, frequencies, FrequencyDrive::SmallSignal)
+    }
+
+    /// The response of `model` with the mechanics `mech` at the drive `frequencies`
+    /// \[Hz\] (> 0). Small signal: per volt (voltage drive) or ampere (current drive)
+    /// about the DC drive U0, the transfer per unit heating scale times ds/dU = 2/U0.
+    /// Pure AC of amplitude U0: the 2f amplitude, half the transfer at 2f.
+    pub fn compute_with(
+        model: &dyn crate::ThermalModel,
+        mech: &dyn DisplacementTransfer,
+        frequencies: &[f64],
+        drive: FrequencyDrive,
+    ) -> Result<Self, crate::ModelError> {
         for &f in frequencies {
             if !(f.is_finite() && f > 0.0) {
-                return Err(crate::ModelError::input(crate::ParamError::OutOfRange {
-                    field: "frequency",
-                    value: f,
-                    range: "(0, ∞) Hz".into(),
-                }));
+                return Err(out_of_range("frequency", f, "(0, ∞) Hz"));
             }
         }
         let d = model.design();
@@ -182,73 +264,104 @@ impl FrequencyResponse {
             Some(i) => ("A", i),
             None => ("V", d.params.drive.voltage),
         };
-        if !(op.is_finite() && op > 0.0) {
-            return Err(crate::ModelError::input(crate::ParamError::OutOfRange {
-                field: if unit == "A" {
-                    "drive.current"
-                } else {
-                    "drive.voltage"
-                },
-                value: op,
-                range: "(0, ∞): the small-signal response is about a DC operating point".into(),
-            }));
-        }
-        let per_unit = 2.0 / op;
-        let mech = crate::Mechanics::closed_form(d);
-        let dc = outputs_of(&model.transfer(&[0.0])?[0], &mech);
-        let all = model.transfer(frequencies)?;
+        let field = if unit == "A" {
+            "drive.current"
+        } else {
+            "drive.voltage"
+        };
+        let (per_unit, harmonic) = match drive {
+            FrequencyDrive::SmallSignal => {
+                if !(op.is_finite() && op > 0.0) {
+                    return Err(out_of_range(
+                        field,
+                        op,
+                        "(0, ∞): the small-signal response is about a DC operating point",
+                    ));
+                }
+                (2.0 / op, 1.0)
+            }
+            FrequencyDrive::Ac => {
+                if !(op.is_finite() && op > 0.0) {
+                    return Err(out_of_range(
+                        field,
+                        op,
+                        "(0, ∞): the amplitude of the pure AC drive",
+                    ));
+                }
+                if d.params.material.temperature_dependence.is_some() {
+                    return Err(crate::ModelError::input(
+                        "a pure AC drive with temperature-dependent laws has no transfer function: its heating swings between zero and its peak, far from any small signal; simulate a sine drive to its periodic state instead",
+                    ));
+                }
+                (0.5, 2.0)
+            }
+        };
+        let response_f: Vec<f64> = frequencies.iter().map(|f| f * harmonic).collect();
+        let dc = outputs_of(&model.transfer(&[0.0])?[0], mech)?;
+        let all = model
+            .transfer(&response_f)?
+            .iter()
+            .map(|t| outputs_of(t, mech))
+            .collect::<Result<Vec<_>, _>>()?;
         let mut outputs = Vec::new();
         let mut cutoff = Vec::new();
         let mut phase_at = Vec::new();
         for (k, name) in FREQUENCY_OUTPUTS.iter().enumerate() {
             let h0 = dc[k].abs() * per_unit;
+            // Phases from that of the DC response (a response falling with the drive,
+            // such as a resistance of negative slope, starts at 0°, not 180°).
+            let sign = if dc[k].re < 0.0 { -1.0 } else { 1.0 };
             let mut r = OutputResponse {
                 magnitude: Vec::with_capacity(all.len()),
                 magnitude_db: Vec::with_capacity(all.len()),
                 phase_deg: Vec::with_capacity(all.len()),
                 dc: h0,
             };
-            let sign = if dc[k].re < 0.0 { -1.0 } else { 1.0 };
             let mut prev = 0.0f64;
-            for t in &all {
-                let h = outputs_of(t, &mech)[k].scale(per_unit * sign);
+            for o in &all {
+                let h = o[k].scale(per_unit * sign);
                 r.magnitude.push(h.abs());
                 r.magnitude_db.push(if h0 > 0.0 {
                     20.0 * (h.abs() / h0).log10()
                 } else {
-                    f64::NAN
+                    0.0
                 });
-                // Unwrapped: the nearest branch to the previous phase.
-                let mut p = h.arg();
-                while p - prev > std::f64::consts::PI {
-                    p -= 2.0 * std::f64::consts::PI;
-                }
-                while prev - p > std::f64::consts::PI {
-                    p += 2.0 * std::f64::consts::PI;
-                }
-                prev = p;
-                r.phase_deg.push(p.to_degrees());
+                prev = unwrapped(h, prev);
+                r.phase_deg.push(prev.to_degrees());
             }
             let c = if h0 > 0.0 {
-                cutoff_of(model, &mech, k, h0 / per_unit)?
+                cutoff_of(model, mech, k, dc[k].scale(sign))?
             } else {
                 None
             };
-            cutoff.push((*name, c.map(|c| c.0)));
+            cutoff.push((*name, c.map(|c| c.0 / harmonic)));
             phase_at.push((*name, c.map(|c| c.1)));
-            if h0 == 0.0 {
-                r.magnitude_db.fill(0.0);
-            }
             outputs.push((*name, r));
         }
         Ok(Self {
             frequency_hz: frequencies.to_vec(),
+            drive,
+            response_frequency_hz: response_f,
             drive_unit: unit,
             operating_point: op,
             outputs,
             cutoff_hz: cutoff,
             phase_at_cutoff_deg: phase_at,
         })
+    }
+
+    /// What the magnitudes mean, in one sentence (for the outputs).
+    pub fn explanation(&self) -> String {
+        match self.drive {
+            FrequencyDrive::SmallSignal => format!(
+                "small-signal response to U = U0 + u·cos 2πft about U0 = {} {}: magnitudes per {} of u, dB relative to DC, phase in degrees",
+                self.operating_point, self.drive_unit, self.drive_unit
+            ),
+            FrequencyDrive::Ac => format!(
+                "pure AC drive U0·cos 2πft, U0 = {} {}: the heating and the outputs respond at 2f (response_frequency_Hz) about their mean (the dc values); magnitudes are the 2f amplitudes in the output's unit, dB relative to their low-frequency limit, phase relative to cos 4πft; the cut-offs are in drive frequency f",
+                self.operating_point, self.drive_unit
+            ),
+        }
     }
 }
 
@@ -260,6 +373,12 @@ impl FrequencyResponse {
     pub fn to_json(&self) -> serde_json::Value {
         let mut m = serde_json::Map::new();
         m.insert("frequency_Hz".into(), serde_json::json!(self.frequency_hz));
+        m.insert("drive".into(), serde_json::json!(self.drive.name()));
+        m.insert(
+            "response_frequency_Hz".into(),
+            serde_json::json!(self.response_frequency_hz),
+        );
+        m.insert("explanation".into(), serde_json::json!(self.explanation()));
         m.insert("drive_unit".into(), serde_json::json!(self.drive_unit));
         m.insert(
             "operating_point".into(),
@@ -288,13 +407,15 @@ impl FrequencyResponse {
 }
 
 /// The −3 dB cut-off of the displacement's small-signal response about the DC drive and
-/// the phase there (\[Hz\], \[°\]); for a design without stroke (a line beam), of the
-/// beam-mean rise. The sweeps' `cutoff_frequency_Hz` and `phase_at_cutoff_deg`.
+/// the phase there (\[Hz\], \[°\]), with the closed-form mechanics; for a design without
+/// stroke (a line beam), of the beam-mean rise. The sweeps' `cutoff_frequency_Hz` and
+/// `phase_at_cutoff_deg`.
 pub fn stroke_cutoff(model: &dyn crate::ThermalModel) -> Result<(f64, f64), crate::ModelError> {
     let mech = crate::Mechanics::closed_form(model.design());
-    let dc = outputs_of(&model.transfer(&[0.0])?[0], &mech);
+    let dc = outputs_of(&model.transfer(&[0.0])?[0], &mech)?;
     let k = if dc[4].abs() > 0.0 { 4 } else { 0 };
-    cutoff_of(model, &mech, k, dc[k].abs())?.ok_or_else(|| {
+    let sign = if dc[k].re < 0.0 { -1.0 } else { 1.0 };
+    cutoff_of(model, &mech, k, dc[k].scale(sign))?.ok_or_else(|| {
         crate::ModelError::computation(format!(
             "no −3 dB cut-off of {} below 1e15 Hz",
             FREQUENCY_OUTPUTS[k]
@@ -302,37 +423,38 @@ pub fn stroke_cutoff(model: &dyn crate::ThermalModel) -> Result<(f64, f64), crat
     })
 }
 
-/// The frequency where output `k` has fallen to |H(0)|/√2 (`h0` = |H(0)| per unit
-/// scale), by bracketing in decades and bisection in log f to 1e-12 relative, with the
-/// phase there \[°\]; `None` if it never falls that far below 1e15 Hz.
+/// The lowest frequency where output `k` has fallen to |H(0)|/√2 (`h0` = H(0) per unit
+/// scale, its sign turned positive), by bracketing in decades and bisection in log f to
+/// 1e-12 relative, with the phase there relative to that of H(0) \[°\]; `None` if it
+/// never falls that far below 1e15 Hz.
 fn cutoff_of(
     model: &dyn crate::ThermalModel,
-    mech: &crate::Mechanics,
+    mech: &dyn DisplacementTransfer,
     k: usize,
-    h0: f64,
+    h0: Complex,
 ) -> Result<Option<(f64, f64)>, crate::ModelError> {
-    let target = h0 / std::f64::consts::SQRT_2;
+    let target = h0.abs() / std::f64::consts::SQRT_2;
+    let sign = if h0.re < 0.0 { -1.0 } else { 1.0 };
     let at = |f: f64| -> Result<Complex, crate::ModelError> {
-        Ok(outputs_of(&model.transfer(&[f])?[0], mech)[k])
+        Ok(outputs_of(&model.transfer(&[f])?[0], mech)?[k].scale(sign))
     };
     let above = |f: f64| -> Result<bool, crate::ModelError> { Ok(at(f)?.abs() > target) };
-    let (mut lo, mut hi) = (1.0, 1.0);
-    if above(1.0)? {
-        while above(hi)? {
-            hi *= 10.0;
-            if hi > 1e15 {
-                return Ok(None);
-            }
+    // Up from below the thermal time scales: the first crossing, not one past a
+    // mechanical resonance.
+    let mut lo = 1e-3;
+    while !above(lo)? {
+        lo /= 10.0;
+        if lo < 1e-12 {
+            return Ok(None);
         }
-        lo = hi / 10.0;
-    } else {
-        while !above(lo)? {
-            lo /= 10.0;
-            if lo < 1e-12 {
-                return Ok(None);
-            }
+    }
+    let mut hi = lo * 10.0;
+    while above(hi)? {
+        lo = hi;
+        hi *= 10.0;
+        if hi > 1e15 {
+            return Ok(None);
         }
-        hi = lo * 10.0;
     }
     while hi / lo - 1.0 > 1e-12 {
         let mid = (lo * hi).sqrt();
@@ -343,7 +465,14 @@ fn cutoff_of(
         }
     }
     let f = (lo * hi).sqrt();
-    let h = at(f)?;
-    let dc_sign = if at(0.0)?.re < 0.0 { -1.0 } else { 1.0 };
-    Ok(Some((f, h.scale(dc_sign).arg().to_degrees())))
+    // Unwrapped along a path of frequencies up to the cut-off (a resonance below it
+    // turns the phase past 180°).
+    let mut prev = 0.0;
+    let mut g = 1e-3f64.min(f);
+    while g < f {
+        prev = unwrapped(at(g)?, prev);
+        g *= 1.25;
+    }
+    prev = unwrapped(at(f)?, prev);
+    Ok(Some((f, prev.to_degrees())))
 }

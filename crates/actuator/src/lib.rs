@@ -47,7 +47,8 @@ pub use design::{
 pub use drive::{MAX_SWITCHES, PiecewiseSchedule, Schedule, SineSchedule, Waveform, check_pulse};
 pub use error::{ParamError, Shown};
 pub use frequency::{
-    Complex, FREQUENCY_OUTPUTS, FrequencyResponse, OutputResponse, ThermalTransfer, stroke_cutoff,
+    Complex, DisplacementTransfer, FREQUENCY_OUTPUTS, FrequencyDrive, FrequencyResponse,
+    OutputResponse, ThermalTransfer, stroke_cutoff,
 };
 pub use laws::{
     AirLaw, ExpansionLaw, LawRange, Laws, MAX_LAW_TEMPERATURE_K, Preset, TemperatureDependence,

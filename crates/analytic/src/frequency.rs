@@ -40,7 +40,9 @@ impl AnalyticModel {
         };
         let top = frequencies.iter().copied().fold(0.0f64, f64::max);
         let table = self.modes_to(modes(top));
-        let x_max = self.steady_max_position(&table);
+        let x_max = *self
+            .steady_max_x
+            .get_or_init(|| self.steady_max_position(&table));
         let (steady_max, at_max) = self.values_at(&table, x_max);
         let dot = |w: &[f64]| w.iter().zip(&at_max).map(|(a, b)| a * b).sum::<f64>();
         let mut re = Vec::with_capacity(table.terms.len());

@@ -68,6 +68,9 @@ pub struct AnalyticModel {
     /// Largest tail bound of any output so far where `max_modes` capped the series,
     /// as the bits of an f64 [K].
     truncation_excess: AtomicU64,
+    /// Where the steady rise is largest \[m\] (the frequency response's point of the
+    /// maximum), found once.
+    pub(crate) steady_max_x: std::sync::OnceLock<f64>,
 }
 
 impl Clone for AnalyticModel {
@@ -87,6 +90,7 @@ impl Clone for AnalyticModel {
             steady_centre: self.steady_centre,
             steady_max: self.steady_max,
             truncation_excess: AtomicU64::new(self.truncation_excess.load(Ordering::Relaxed)),
+            steady_max_x: self.steady_max_x.clone(),
         }
     }
 }
@@ -153,6 +157,7 @@ impl AnalyticModel {
             steady_segments,
             design: design.clone(),
             truncation_excess: AtomicU64::new(0.0f64.to_bits()),
+            steady_max_x: std::sync::OnceLock::new(),
         };
         let table = model.modes_to(MIN_MODES);
         model.steady_max = NodeTable::new(&model).max_rise(&model, &table, 1.0, &[]);

@@ -28,7 +28,9 @@
 use nalgebra::{DMatrix, DVector, Matrix2, Matrix6};
 use serde::Serialize;
 
-use etact_actuator::{Design, Mechanics, Medium, ModelError, ThermalModel};
+use etact_actuator::{
+    Complex, Design, DisplacementTransfer, Mechanics, Medium, ModelError, ThermalModel,
+};
 
 use crate::error::FrameError;
 use crate::model::{FrameField, FrameModel};
@@ -363,6 +365,33 @@ impl FrameDynamics {
             .collect()
     }
 
+    /// The steady harmonic shuttle displacement \[m\] under a thermal load oscillating
+    /// at `frequency_hz` with the complex element rises `re` + j·`im` (a field of the
+    /// small-signal response): by modal superposition over every mode of the mesh,
+    /// Σ φ_i(tip)·φ_iᵀf/(ω_i² − ω² + j·ω_i·ω/Q_i). At zero frequency, the linear frame's
+    /// static displacement K⁻¹f.
+    pub fn harmonic_displacement(
+        &self,
+        re: &FrameField,
+        im: &FrameField,
+        frequency_hz: f64,
+    ) -> Result<Complex, FrameError> {
+        self.model.check_field(re)?;
+        self.model.check_field(im)?;
+        let om = 2.0 * std::f64::consts::PI * frequency_hz;
+        let (pr, pi) = (
+            self.shapes.tr_mul(&self.load(re)),
+            self.shapes.tr_mul(&self.load(im)),
+        );
+        let tip = self.tip_index();
+        let mut y = Complex::default();
+        for (i, &w) in self.omega.iter().enumerate() {
+            let den = Complex::new(w * w - om * om, w * om / self.quality[i]);
+            y = y + Complex::new(pr[i], pi[i]).scale(self.shapes[(tip, i)]) / den;
+        }
+        Ok(y)
+    }
+
     fn tip_index(&self) -> usize {
         let tip_v = self.model.tip_v();
         self.free
@@ -664,4 +693,33 @@ pub fn quasi_static_error(design: &Design, free_stroke: f64, first_frequency: f6
     }
     let tau0 = free_stroke / slope;
     (1.0 / (2.0 * std::f64::consts::PI * first_frequency * tau0)).abs()
+}
+
+/// The frequency response's displacement with the frame's inertia and damping: the
+/// segment rises (the linearised thermal strain of each segment, so already
+/// expansion-equivalent with laws) taken uniform over each segment's elements, which
+/// gives the static displacement exactly (the tip follows each straight segment's total
+/// elongation) and excites the bending modes as the quasi-static load does.
+impl DisplacementTransfer for FrameDynamics {
+    fn displacement(
+        &self,
+        segment_rise: &[Complex],
+        frequency_hz: f64,
+    ) -> Result<Complex, ModelError> {
+        if self.model.options.shuttle_expansion {
+            return Err(ModelError::input(
+                "the frequency response has no oscillating shuttle-mean rise: the shuttle's own expansion is not available in it",
+            ));
+        }
+        let part = |f: fn(&Complex) -> f64| FrameField {
+            element_rise: self
+                .model
+                .elements
+                .iter()
+                .map(|el| segment_rise.get(el.segment).map_or(0.0, f))
+                .collect(),
+            shuttle_mean_rise: 0.0,
+        };
+        Ok(self.harmonic_displacement(&part(|c| c.re), &part(|c| c.im), frequency_hz)?)
+    }
 }

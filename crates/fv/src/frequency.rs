@@ -41,6 +41,19 @@ fn solve(omega: f64, sub: &[f64], diag: &[f64], sup: &[f64], b: &[Complex]) -> V
     d
 }
 
+/// The linear system about the DC steady state, built once per solver: the Jacobian
+/// T (with its rank-one term), b = ∂θ'/∂s, the hottest cell of θ0, and each cell's
+/// thermal strain per kelvin and resistance slope.
+#[derive(Debug, Clone)]
+pub(crate) struct Linearised {
+    jac: Jacobian,
+    b: Vec<Complex>,
+    u: Vec<Complex>,
+    hottest: usize,
+    strain: Vec<f64>,
+    slope: Vec<f64>,
+}
+
 impl FvSolver {
     /// The transfer per unit of heating scale at each of `frequencies` \[Hz\] (finite,
     /// ≥ 0) about the DC steady state of the design's drive (see the module notes).
@@ -50,6 +63,18 @@ impl FvSolver {
                 return Err(FvError::InvalidFrequency { index, value: f });
             }
         }
+        let lin = self
+            .linearised
+            .get_or_init(|| self.linearise())
+            .as_ref()
+            .map_err(Clone::clone)?;
+        Ok(frequencies
+            .iter()
+            .map(|&f| self.transfer_one(lin, f))
+            .collect())
+    }
+
+    fn linearise(&self) -> Result<Linearised, FvError> {
         let n = self.sys.len();
         // The linear system about θ0: T, the rank-one u·vᵀ, b.
         let (theta0, jac, b) = match &self.nl {
@@ -97,51 +122,56 @@ impl FvSolver {
                     .unzip()
             }
         };
-        let bc: Vec<Complex> = b.iter().map(|&x| Complex::new(x, 0.0)).collect();
-        let uc: Vec<Complex> = jac.u.iter().map(|&x| Complex::new(x, 0.0)).collect();
-        Ok(frequencies
+        Ok(Linearised {
+            b: b.iter().map(|&x| Complex::new(x, 0.0)).collect(),
+            u: jac.u.iter().map(|&x| Complex::new(x, 0.0)).collect(),
+            jac,
+            hottest,
+            strain,
+            slope,
+        })
+    }
+
+    fn transfer_one(&self, lin: &Linearised, f: f64) -> ThermalTransfer {
+        let jac = &lin.jac;
+        let om = 2.0 * std::f64::consts::PI * f;
+        let mut x = solve(om, &jac.sub, &jac.diag, &jac.sup, &lin.b);
+        if !lin.u.is_empty() {
+            // (M − u·vᵀ)⁻¹b = y + z·(vᵀy)/(1 − vᵀz), y = M⁻¹b, z = M⁻¹u.
+            let z = solve(om, &jac.sub, &jac.diag, &jac.sup, &lin.u);
+            let dot = |w: &[Complex]| {
+                w.iter()
+                    .zip(&jac.v)
+                    .fold(Complex::default(), |acc, (a, &v)| acc + a.scale(v))
+            };
+            let k = dot(&x) / (Complex::new(1.0, 0.0) - dot(&z));
+            for (xi, zi) in x.iter_mut().zip(&z) {
+                *xi = *xi + *zi * k;
+            }
+        }
+        let (re, im): (Vec<f64>, Vec<f64>) = x.iter().map(|z| (z.re, z.im)).unzip();
+        let (ra, rb) = (self.sys.reduce(&re), self.sys.reduce(&im));
+        let sre: Vec<f64> = re.iter().zip(&lin.strain).map(|(a, s)| a * s).collect();
+        let sim: Vec<f64> = im.iter().zip(&lin.strain).map(|(a, s)| a * s).collect();
+        let (sa, sb) = (self.sys.reduce(&sre), self.sys.reduce(&sim));
+        let mut segment_rise = [Complex::default(); MAX_SEGMENTS];
+        for (o, (p, q)) in segment_rise
+            .iter_mut()
+            .zip(sa.segment_rise.iter().zip(&sb.segment_rise))
+        {
+            *o = Complex::new(*p, *q);
+        }
+        let resistance = x
             .iter()
-            .map(|&f| {
-                let om = 2.0 * std::f64::consts::PI * f;
-                let mut x = solve(om, &jac.sub, &jac.diag, &jac.sup, &bc);
-                if !uc.is_empty() {
-                    // (M − u·vᵀ)⁻¹b = y + z·(vᵀy)/(1 − vᵀz), y = M⁻¹b, z = M⁻¹u.
-                    let z = solve(om, &jac.sub, &jac.diag, &jac.sup, &uc);
-                    let dot = |w: &[Complex]| {
-                        w.iter()
-                            .zip(&jac.v)
-                            .fold(Complex::default(), |acc, (a, &v)| acc + a.scale(v))
-                    };
-                    let k = dot(&x) / (Complex::new(1.0, 0.0) - dot(&z));
-                    for (xi, zi) in x.iter_mut().zip(&z) {
-                        *xi = *xi + *zi * k;
-                    }
-                }
-                let (re, im): (Vec<f64>, Vec<f64>) = x.iter().map(|z| (z.re, z.im)).unzip();
-                let (ra, rb) = (self.sys.reduce(&re), self.sys.reduce(&im));
-                let sre: Vec<f64> = re.iter().zip(&strain).map(|(a, s)| a * s).collect();
-                let sim: Vec<f64> = im.iter().zip(&strain).map(|(a, s)| a * s).collect();
-                let (sa, sb) = (self.sys.reduce(&sre), self.sys.reduce(&sim));
-                let mut segment_rise = [Complex::default(); MAX_SEGMENTS];
-                for (o, (p, q)) in segment_rise
-                    .iter_mut()
-                    .zip(sa.segment_rise.iter().zip(&sb.segment_rise))
-                {
-                    *o = Complex::new(*p, *q);
-                }
-                let resistance = x
-                    .iter()
-                    .zip(&slope)
-                    .fold(Complex::default(), |acc, (z, &s)| acc + z.scale(s));
-                ThermalTransfer {
-                    frequency_hz: f,
-                    beam_mean_rise: Complex::new(ra.beam_mean, rb.beam_mean),
-                    shuttle_mid_rise: Complex::new(ra.shuttle_mid, rb.shuttle_mid),
-                    max_rise: x[hottest],
-                    segment_rise,
-                    resistance,
-                }
-            })
-            .collect())
+            .zip(&lin.slope)
+            .fold(Complex::default(), |acc, (z, &s)| acc + z.scale(s));
+        ThermalTransfer {
+            frequency_hz: f,
+            beam_mean_rise: Complex::new(ra.beam_mean, rb.beam_mean),
+            shuttle_mid_rise: Complex::new(ra.shuttle_mid, rb.shuttle_mid),
+            max_rise: x[lin.hottest],
+            segment_rise,
+            resistance,
+        }
     }
 }

@@ -39,6 +39,8 @@ pub struct FvSolver {
     fold: OnceLock<BranchEnd>,
     /// The steady state at the reference drive (nonlinear system), computed once.
     nl_steady: OnceLock<Result<Vec<f64>, FvError>>,
+    /// The linear system of the frequency response, built once.
+    pub(crate) linearised: OnceLock<Result<crate::frequency::Linearised, FvError>>,
     /// Peak of the constant-property steady rise at the reference drive \[K\], the
     /// scale of CVODE's absolute tolerance (see [`FvSolver::absolute_tolerance`]).
     reference_rise: f64,
@@ -154,6 +156,7 @@ impl FvSolver {
             rank_one: true,
             fold: OnceLock::new(),
             nl_steady: OnceLock::new(),
+            linearised: OnceLock::new(),
             options: options.clone(),
             sys,
             design: design.clone(),

@@ -3,18 +3,21 @@
 
 use std::io::Write;
 
-use clap::Args;
-use etact::actuator::FrequencyResponse;
+use clap::{Args, ValueEnum};
+use etact::actuator::{FrequencyDrive, FrequencyResponse};
 
-use crate::args::{Format, FormatArgs, InputArgs, SolverArgs, positive};
+use crate::args::{
+    Format, FormatArgs, InputArgs, MechanicsArg, MechanicsArgs, SolverArgs, positive,
+};
 use crate::failure::Failure;
 
 /// Small-signal frequency response about the DC drive: magnitude (per V or A, and in dB
 /// relative to DC) and phase of the beam-mean, shuttle-centre and largest rise, the
-/// resistance and the displacement (closed-form linear mechanics), with each output's
-/// −3 dB cut-off. The closed form sums its modes exactly; the finite volumes solve the
-/// semi-discrete system in the frequency domain, with the temperature-dependent laws
-/// linearised about the DC steady state.
+/// resistance and the displacement, with each output's −3 dB cut-off. The closed form
+/// sums its modes exactly; the finite volumes solve the semi-discrete system in the
+/// frequency domain, with the temperature-dependent laws linearised about the DC steady
+/// state. `--mechanics frame` adds the frame's inertia and damping (the resonance);
+/// `--drive ac` gives the response to a pure AC drive, at twice its frequency.
 #[derive(Debug, Args)]
 pub struct FrequencyResponseArgs {
     #[command(flatten)]
@@ -23,6 +26,13 @@ pub struct FrequencyResponseArgs {
     solver: SolverArgs,
     #[command(flatten)]
     format: FormatArgs,
+    #[command(flatten)]
+    mechanics: MechanicsArgs,
+    /// The drive: a small sinusoid about the DC drive.voltage (or drive.current), or a
+    /// pure AC drive of that amplitude and no DC, whose heating and response are at
+    /// twice its frequency (constant properties only).
+    #[arg(long, value_enum, default_value_t = DriveArg::SmallSignal)]
+    drive: DriveArg,
     /// Lowest frequency [Hz] of a log-spaced sweep.
     #[arg(long, value_name = "F1", default_value_t = 1.0, allow_negative_numbers = true,
           value_parser = positive)]
@@ -39,6 +49,15 @@ pub struct FrequencyResponseArgs {
     #[arg(long, value_delimiter = ',', value_name = "F1,F2,...", allow_negative_numbers = true,
           value_parser = positive, conflicts_with_all = ["from", "to", "points"])]
     frequencies: Option<Vec<f64>>,
+}
+
+/// The drives of a frequency response.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DriveArg {
+    /// U0 + u·cos 2πft, u small: magnitudes per V (or A) of u.
+    SmallSignal,
+    /// U0·cos 2πft: the response at 2f, in the output's unit at U0.
+    Ac,
 }
 
 /// Runs the command.
@@ -66,11 +85,41 @@ pub fn run(a: &FrequencyResponseArgs, out: &mut impl Write) -> Result<(), Failur
     };
     let design = a.input.design()?;
     let model = a.solver.model(&design)?;
-    let r = FrequencyResponse::compute(model.as_ref(), &frequencies)?;
+    let drive = match a.drive {
+        DriveArg::SmallSignal => FrequencyDrive::SmallSignal,
+        DriveArg::Ac => FrequencyDrive::Ac,
+    };
+    let mut resonance = None;
+    let r = match a.mechanics.mechanics {
+        MechanicsArg::Linear => {
+            a.mechanics.check()?;
+            let mech = etact::actuator::Mechanics::closed_form(&design);
+            FrequencyResponse::compute_with(model.as_ref(), &mech, &frequencies, drive)?
+        }
+        MechanicsArg::Frame => {
+            if a.mechanics.shuttle_expansion {
+                return Err(Failure::input(
+                    "--shuttle-expansion is not available in the frequency response (it has no oscillating shuttle-mean rise)",
+                ));
+            }
+            let dynamics = etact::frame::FrameDynamics::new(&design, &a.mechanics.frame_options())
+                .map_err(etact::actuator::ModelError::from)?;
+            resonance = Some((
+                dynamics.natural_frequencies()[0],
+                dynamics.quality_factors()[0],
+            ));
+            FrequencyResponse::compute_with(model.as_ref(), &dynamics, &frequencies, drive)?
+        }
+        MechanicsArg::Nonlinear => {
+            return Err(Failure::input(
+                "--mechanics nonlinear has no small-signal response: use linear (quasi-static closed form) or frame (with inertia and damping)",
+            ));
+        }
+    };
     match format {
         Format::Json => json(out, &r)?,
         Format::Csv => csv(out, &r)?,
-        _ => text(out, &r)?,
+        _ => text(out, &r, resonance)?,
     }
     Ok(())
 }
@@ -80,7 +129,11 @@ fn json(out: &mut impl Write, r: &FrequencyResponse) -> std::io::Result<()> {
 }
 
 fn csv(out: &mut impl Write, r: &FrequencyResponse) -> std::io::Result<()> {
+    let ac = r.drive == FrequencyDrive::Ac;
     let mut header = vec!["frequency_Hz".to_string()];
+    if ac {
+        header.push("response_frequency_Hz".into());
+    }
     for (name, _) in &r.outputs {
         for part in ["magnitude", "magnitude_dB", "phase_deg"] {
             header.push(format!("{name}.{part}"));
@@ -89,6 +142,9 @@ fn csv(out: &mut impl Write, r: &FrequencyResponse) -> std::io::Result<()> {
     writeln!(out, "{}", header.join(","))?;
     for (i, f) in r.frequency_hz.iter().enumerate() {
         let mut row = vec![format!("{f:e}")];
+        if ac {
+            row.push(format!("{:e}", r.response_frequency_hz[i]));
+        }
         for (_, o) in &r.outputs {
             row.push(format!("{:e}", o.magnitude[i]));
             row.push(format!("{:e}", o.magnitude_db[i]));
@@ -99,13 +155,23 @@ fn csv(out: &mut impl Write, r: &FrequencyResponse) -> std::io::Result<()> {
     Ok(())
 }
 
-fn text(out: &mut impl Write, r: &FrequencyResponse) -> std::io::Result<()> {
+fn text(
+    out: &mut impl Write,
+    r: &FrequencyResponse,
+    resonance: Option<(f64, f64)>,
+) -> std::io::Result<()> {
     let u = r.drive_unit;
-    writeln!(
-        out,
-        "small-signal response about {} {u}; magnitude in dB relative to DC, phase in degrees",
-        r.operating_point
-    )?;
+    writeln!(out, "{}", r.explanation())?;
+    if let Some((f1, q)) = resonance {
+        writeln!(
+            out,
+            "frame inertia and damping: first natural frequency {f1:.6e} Hz, quality factor {q:.4e}"
+        )?;
+    }
+    let per = match r.drive {
+        FrequencyDrive::SmallSignal => format!("per {u}"),
+        FrequencyDrive::Ac => "mean".to_string(),
+    };
     for ((name, o), ((_, c), (_, p))) in r
         .outputs
         .iter()
@@ -114,7 +180,7 @@ fn text(out: &mut impl Write, r: &FrequencyResponse) -> std::io::Result<()> {
         match (c, p) {
             (Some(c), Some(p)) => writeln!(
                 out,
-                "  {name:<20} DC {:.6e} per {u}, −3 dB cut-off {c:.6e} Hz (phase {p:.3}°)",
+                "  {name:<20} DC {:.6e} {per}, −3 dB cut-off {c:.6e} Hz (phase {p:.3}°)",
                 o.dc
             )?,
             _ => writeln!(

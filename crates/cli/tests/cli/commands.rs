@@ -423,6 +423,65 @@ fn validate_exit_status() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `frequency-response --drive ac`: the response at twice the drive's frequency, said
+/// so in every format, and a cut-off half the small-signal one; `--mechanics frame`
+/// names the first natural frequency and keeps the thermal cut-off.
+#[test]
+fn frequency_response_ac_drive_and_frame() {
+    let run = |extra: &[&str]| {
+        let mut all = vec![
+            "frequency-response",
+            "--frequencies",
+            "10,100",
+            "--format",
+            "json",
+        ];
+        all.extend(extra);
+        json(&etact(&all))
+    };
+    let (ss, ac) = (run(&[]), run(&["--drive", "ac"]));
+    assert_eq!(ac["drive"], "ac");
+    assert_eq!(ss["drive"], "small-signal");
+    assert_eq!(
+        ac["response_frequency_Hz"],
+        serde_json::json!([20.0, 200.0])
+    );
+    assert!(ac["explanation"].as_str().unwrap().contains("2f"));
+    let c = |v: &serde_json::Value| v["cutoff_Hz"]["displacement_m"].as_f64().unwrap();
+    assert!((2.0 * c(&ac) / c(&ss) - 1.0).abs() < 1e-11);
+    let out = etact(&[
+        "frequency-response",
+        "--drive",
+        "ac",
+        "--frequencies",
+        "10",
+        "--format",
+        "csv",
+    ]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.starts_with("frequency_Hz,response_frequency_Hz,"),
+        "{text}"
+    );
+    let out = etact(&[
+        "frequency-response",
+        "--mechanics",
+        "frame",
+        "--frequencies",
+        "10",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("first natural frequency 1.1107"), "{text}");
+    let fr = run(&["--mechanics", "frame"]);
+    assert!(
+        (c(&fr) / c(&ss) - 1.0).abs() < 1e-4,
+        "{} vs {}",
+        c(&fr),
+        c(&ss)
+    );
+}
+
 /// `frequency-response`: the JSON of the issue (frequency_Hz, one object per output
 /// with magnitude, magnitude_dB and phase_deg, cutoff_Hz keyed by output), the
 /// closed form's cut-off equal to the finite volumes' to 1e-4, and bad input exit 2.
@@ -470,6 +529,22 @@ fn frequency_response_json_and_bad_input() {
         (vec!["--frequencies", "-1"], "-1"),
         (vec!["--frequencies", "nan"], "nan"),
         (vec!["--set", "drive.voltage=0"], "drive.voltage"),
+        (vec!["--mechanics", "nonlinear"], "nonlinear"),
+        (
+            vec!["--mechanics", "frame", "--shuttle-expansion"],
+            "--shuttle-expansion",
+        ),
+        (
+            vec![
+                "--drive",
+                "ac",
+                "--solver",
+                "fv",
+                "--set",
+                "material.temperature_dependence.preset=single-crystal-silicon",
+            ],
+            "pure AC",
+        ),
     ] {
         let mut all = vec!["frequency-response"];
         all.extend(args);

@@ -277,3 +277,205 @@ fn the_cutoff_with_laws_tends_to_the_constant_property_one() {
     let hot = cut(5.0, true);
     assert!(hot < 0.25 * constant, "{hot} vs {constant}");
 }
+
+/// The single-mode limit: a V whose shuttle (3 mm wide, 200 µm along the chain: short
+/// enough to be isothermal, 200 times the beams' heat capacity) heats as one lumped
+/// mass through its beams, so that its first mode carries the shuttle-centre response
+/// to within 0.1 % (the share −c1·X1(centre)/ŵ(centre) of the step series, which sums
+/// to 1 at t = 0; measured 1.00032); its −3 dB cut-off is then the first mode's corner
+/// μ1/2π, within 0.1 % (measured 6e-8: the other modes' residue adds in phase with the
+/// first's real part, shifting the corner only at second order). (A long shuttle is
+/// not lumped: at 1 mm × 1 mm its own diffusion leaves a share of 1.002.)
+#[test]
+fn a_first_mode_response_has_its_cutoff_at_the_first_rate() {
+    let mut p = Params::paper_case(Shape::V, Medium::Vacuum);
+    p.geometry.shuttle_width = 3e-3;
+    p.geometry.shuttle_length = 200e-6;
+    let d = Design::new(&p).unwrap();
+    let a = AnalyticModel::new(&d).unwrap();
+    let centre = a.steady_sample().unwrap().shuttle_mid_rise;
+    let share = -a.coefficients(1)[0] * a.modes(1)[0].beta / centre;
+    assert!((share - 1.0).abs() < 1e-3, "first-mode share {share}");
+    let rate = a.chain_decay_rates(1)[0];
+    let corner = rate / (2.0 * std::f64::consts::PI);
+    let r = FrequencyResponse::compute(&a, &[corner]).unwrap();
+    let fc = r.cutoff_hz[1].1.unwrap();
+    assert!(
+        (fc / corner - 1.0).abs() < 1e-3,
+        "cut-off {fc} Hz vs μ1/2π = {corner} Hz (share {share})"
+    );
+    // And the phase there is that of one pole, −45°, but for the residue's share at
+    // first order (measured −45.018°: 3.2e-4 rad for a residue of 3.2e-4).
+    let p1 = r.phase_at_cutoff_deg[1].1.unwrap();
+    assert!(
+        (p1 + 45.0).to_radians().abs() < 2.0 * (share - 1.0).abs(),
+        "phase at the cut-off {p1}° (share {share})"
+    );
+}
+
+/// A pure AC drive U0·cos ωt heats with (U0²/2)(1 + cos 2ωt): integrated in closed
+/// form in the time domain from rest for over 40 τ1, the beam mean is the mean ŵ/2 plus
+/// Re(H_ac·e^{j2ωt}) with H_ac the response's 2f amplitude and phase, to round-off
+/// (1e-10 of the amplitude; the closed form's series meet 1e-9 K of a 100 K rise), and
+/// the AC cut-off is half the small-signal one (the heating is at twice the drive's
+/// frequency).
+#[test]
+fn a_pure_ac_drive_responds_at_twice_its_frequency() {
+    use etact::actuator::{FrequencyDrive, Mechanics};
+    let d = Design::new(&Params::paper_case(Shape::V, Medium::Vacuum)).unwrap();
+    let a = AnalyticModel::new(&d).unwrap();
+    let mech = Mechanics::closed_form(&d);
+    let f = [20.0, 85.0, 400.0];
+    let ac = FrequencyResponse::compute_with(&a, &mech, &f, FrequencyDrive::Ac).unwrap();
+    let ss = FrequencyResponse::compute(&a, &f).unwrap();
+    let (fc_ac, fc_ss) = (ac.cutoff_hz[0].1.unwrap(), ss.cutoff_hz[0].1.unwrap());
+    assert!(
+        (fc_ac * 2.0 / fc_ss - 1.0).abs() < 1e-11,
+        "{fc_ac} vs {fc_ss}"
+    );
+    let steady = a.steady_sample().unwrap().beam_mean_rise;
+    let o = &ac.outputs[0].1;
+    assert!((o.dc - 0.5 * steady).abs() < 1e-12 * steady);
+    for (i, &fi) in f.iter().enumerate() {
+        let om = 2.0 * std::f64::consts::PI * fi;
+        let t0 = 0.04;
+        let times: Vec<f64> = (0..41).map(|k| t0 + k as f64 / (40.0 * fi)).collect();
+        let sine = Schedule::Sine(SineSchedule {
+            a0: 0.5,
+            a1: 0.0,
+            a2: 0.5,
+            omega: om,
+            end: *times.last().unwrap(),
+        });
+        let got = a.samples(&sine, &times).unwrap().samples;
+        let phase = o.phase_deg[i].to_radians();
+        let mut worst = 0.0f64;
+        for (t, s) in times.iter().zip(&got) {
+            let want = 0.5 * steady + o.magnitude[i] * (2.0 * om * t + phase).cos();
+            worst = worst.max((s.beam_mean_rise - want).abs() / o.magnitude[i]);
+        }
+        assert!(worst < 1e-10, "{fi} Hz: {worst:e}");
+    }
+}
+
+/// Below, at and above the cut-off (0.1, 0.5, 1, 2 and 10 f_c of the beam mean), on
+/// the four Table 2 cases: a sine of 10 % about U0 integrated in the time domain to its
+/// periodic state gives the transfer's amplitude and phase. The waveform's worst
+/// deviation from the prediction, relative to the amplitude, bounds both the relative
+/// error of the amplitude and the phase error in radians. Closed form: 1e-10 (its
+/// series meet 1e-9 K of a rise of order 100 K; measured ≤ 2.6e-11); finite volumes at
+/// rtol = atol = 1e-8 on 60 cells against their own frequency-domain solve: 5e-6 of the
+/// amplitude, CVODE's global error over the forced oscillation (at 10 f_c the
+/// amplitude is a fifth of that at f_c and the error, set by the peak rise, is
+/// relatively larger; measured ≤ 1.7e-6).
+#[test]
+fn the_transfer_is_the_time_domain_response_around_the_cutoff() {
+    let eps = 0.1;
+    for (shape, medium) in [
+        (Shape::V, Medium::Vacuum),
+        (Shape::V, Medium::Air),
+        (Shape::Z, Medium::Vacuum),
+        (Shape::Z, Medium::Air),
+    ] {
+        let d = Design::new(&Params::paper_case(shape, medium)).unwrap();
+        let closed = AnalyticModel::new(&d).unwrap();
+        let fc = FrequencyResponse::compute(&closed, &[1.0])
+            .unwrap()
+            .cutoff_hz[0]
+            .1
+            .unwrap();
+        // From rest for 40 τ1: the transient is then e^{−40} of the steady rise.
+        let t0 = 40.0 / closed.chain_decay_rates(1)[0];
+        let models: Vec<(Box<dyn ThermalModel>, f64)> = vec![
+            (Box::new(AnalyticModel::new(&d).unwrap()), 1e-10),
+            (
+                Box::new(
+                    FvSolver::new(
+                        &d,
+                        &FvOptions {
+                            cells_per_beam: 60,
+                            rtol: 1e-8,
+                            atol: 1e-8,
+                            ..FvOptions::default()
+                        },
+                    )
+                    .unwrap(),
+                ),
+                5e-6,
+            ),
+        ];
+        for (model, tol) in &models {
+            let steady = model.steady_sample().unwrap().beam_mean_rise;
+            for m in [0.1, 0.5, 1.0, 2.0, 10.0] {
+                let f = m * fc;
+                let om = 2.0 * std::f64::consts::PI * f;
+                let times: Vec<f64> = (0..21).map(|i| t0 + i as f64 / (20.0 * f)).collect();
+                let sine = small_sine(eps, om, *times.last().unwrap());
+                let got = model.samples(&sine, &times).unwrap().samples;
+                let tr: Vec<ThermalTransfer> = model.transfer(&[f, 2.0 * f]).unwrap();
+                let (h1, h2) = (tr[0].beam_mean_rise, tr[1].beam_mean_rise);
+                let amplitude = 2.0 * eps * h1.abs();
+                let mut worst = 0.0f64;
+                for (t, s) in times.iter().zip(&got) {
+                    let e1 = Complex::new((om * t).cos(), (om * t).sin());
+                    let e2 = e1 * e1;
+                    let want = (1.0 + 0.5 * eps * eps) * steady + 2.0 * eps * (h1 * e1).im
+                        - 0.5 * eps * eps * (h2 * e2).re;
+                    worst = worst.max((s.beam_mean_rise - want).abs() / amplitude);
+                }
+                assert!(
+                    worst < *tol,
+                    "{shape:?} {medium:?} {} at {f} Hz: {worst:e}",
+                    model.solver_name()
+                );
+            }
+        }
+    }
+}
+
+/// With the frame's inertia the displacement's transfer tends to the quasi-static one
+/// (the linear frame's static displacement, which equals the closed form's for the V)
+/// far below the first natural frequency, peaks near it by about its quality factor
+/// over the thermal roll-off there, and turns its phase by −180° across it.
+#[test]
+fn the_frame_inertia_shows_the_resonance() {
+    use etact::actuator::{FrequencyDrive, Mechanics};
+    use etact::frame::FrameDynamics;
+    let d = Design::new(&Params::paper_case(Shape::V, Medium::Vacuum)).unwrap();
+    let a = AnalyticModel::new(&d).unwrap();
+    let dynamics = FrameDynamics::new(&d, &etact::FrameOptions::default()).unwrap();
+    let f1 = dynamics.natural_frequencies()[0];
+    let q = dynamics.quality_factors()[0];
+    let freqs = [1.0, 100.0, 0.5 * f1, f1, 2.0 * f1];
+    let dy = FrequencyResponse::compute_with(&a, &dynamics, &freqs, FrequencyDrive::SmallSignal)
+        .unwrap();
+    let qs = FrequencyResponse::compute_with(
+        &a,
+        &Mechanics::closed_form(&d),
+        &freqs,
+        FrequencyDrive::SmallSignal,
+    )
+    .unwrap();
+    let (y, ys) = (&dy.outputs[4].1, &qs.outputs[4].1);
+    // The static limit: the frame's and the closed form's DC displacement agree to the
+    // frame's discretisation (its elements are exact for Euler–Bernoulli beams:
+    // round-off, measured 3e-9).
+    assert!((y.dc / ys.dc - 1.0).abs() < 1e-6, "{} vs {}", y.dc, ys.dc);
+    // Far below f1 the inertia is (f/f1)² of the response.
+    for (f, (m, ms)) in freqs.iter().zip(y.magnitude.iter().zip(&ys.magnitude)).take(2) {
+        let r = m / ms;
+        let bound = 2.0 * (f / f1).powi(2) + 1e-9;
+        assert!((r - 1.0).abs() < bound, "{f} Hz: {r}");
+    }
+    // At f1 the dynamic amplification of the (one-mode-dominated) response is about Q
+    // (the first mode's static participation is below 1, the rest add off resonance).
+    let amp = y.magnitude[3] / ys.magnitude[3];
+    assert!(
+        amp > 0.5 * q && amp < 1.5 * q,
+        "amplification {amp} vs Q {q}"
+    );
+    // Phase: −90° relative to the quasi-static one at f1, −180° above it.
+    let lag = |i: usize| y.phase_deg[i] - ys.phase_deg[i];
+    assert!((lag(3) + 90.0).abs() < 1.0, "lag at f1 {}", lag(3));
+    assert!((lag(4) + 180.0).abs() < 5.0, "lag at 2 f1 {}", lag(4));
+}

@@ -49,6 +49,7 @@
 //! # Ok::<(), etact_validation::ValidationError>(())
 //! ```
 
+mod bode;
 mod cases;
 mod design_report;
 mod doc;

@@ -52,6 +52,9 @@ pub fn run_with_progress(
     section("pulse trains and maximum frequency", progress);
     criteria.extend(pulses::build(res, &options.fv, &mut out, &mut body)?);
     progress.step();
+    section("frequency response: Bode plots", progress);
+    criteria.extend(crate::bode::build(&mut out, &mut body)?);
+    progress.step();
     section("mechanics beyond the paper", progress);
     mechanics::build(&mut body)?;
     crate::mechanics_sweep::build(res, &mut out, &mut body)?;

@@ -213,6 +213,9 @@ fn files_exist_and_csvs_parse() {
         "pareto.svg",
         "laws_error.svg",
         "laws_map.svg",
+        "bode_magnitude.svg",
+        "bode_phase.svg",
+        "bode_laws.svg",
     ] {
         let p = dir.join(name);
         assert!(p.is_file(), "{} missing", p.display());
@@ -244,8 +247,9 @@ fn files_exist_and_csvs_parse() {
     // one for the Pareto front of the design exploration, two for the line beam against
     // V and Z, six for Fig. 8a–c, three for the comparison benchmark's sweep and two for
     // the temperature-dependent laws against the closed form, two for the shape factor
-    // from the cross-section (shielding and the map over b/h0).
-    assert_eq!(csvs, 44);
+    // from the cross-section (shielding and the map over b/h0), three for the Bode
+    // plots.
+    assert_eq!(csvs, 47);
     // Every file reported as written exists.
     for f in &out.files {
         assert!(f.is_file(), "{}", f.display());
@@ -262,6 +266,25 @@ fn files_exist_and_csvs_parse() {
         .parse()
         .unwrap();
     assert!((last - 16e-3).abs() < 1e-12);
+}
+
+/// The frequency response: the closed form's and the finite volumes' displacement
+/// transfers agree, cut-offs to 1e-4, magnitudes to 1e-4 up to 100 kHz and phases to
+/// 1e-3 rad up to 1 MHz, on the four Table 2 cases (12 criteria).
+#[test]
+fn bode_checks_pass() {
+    let out = reduced();
+    let bode: Vec<_> = out
+        .criteria
+        .iter()
+        .filter(|c| c.name.starts_with("Bode"))
+        .collect();
+    assert_eq!(bode.len(), 12);
+    for c in &bode {
+        assert!(c.passed && c.measured < c.limit, "{c:?}");
+    }
+    let md = fs::read_to_string(out.out_dir.join("report.md")).unwrap();
+    assert!(md.contains("negative electrothermal feedback"));
 }
 
 /// Sect. 4: the benchmark's cross-checks (the Fig. 5 limits on every curve of U, V and
@@ -303,8 +326,8 @@ fn html_is_self_contained() {
     // 13 figures, 8 of Table 5, the work-precision diagram, the 4 of the mechanics
     // past buckling and inertia, the Pareto front, the two of the line beam, the six of
     // Fig. 8a–c, the two of the temperature-dependent laws and the two of the shape
-    // factor from the cross-section.
-    assert_eq!(html.matches("<svg").count(), 39, "every figure inlined");
+    // factor from the cross-section, and the three Bode plots.
+    assert_eq!(html.matches("<svg").count(), 42, "every figure inlined");
     assert!(!html.contains("<script"), "no script");
     assert!(
         !html.contains("http://")

@@ -462,7 +462,11 @@ fn the_frame_inertia_shows_the_resonance() {
     // round-off, measured 3e-9).
     assert!((y.dc / ys.dc - 1.0).abs() < 1e-6, "{} vs {}", y.dc, ys.dc);
     // Far below f1 the inertia is (f/f1)² of the response.
-    for (f, (m, ms)) in freqs.iter().zip(y.magnitude.iter().zip(&ys.magnitude)).take(2) {
+    for (f, (m, ms)) in freqs
+        .iter()
+        .zip(y.magnitude.iter().zip(&ys.magnitude))
+        .take(2)
+    {
         let r = m / ms;
         let bound = 2.0 * (f / f1).powi(2) + 1e-9;
         assert!((r - 1.0).abs() < bound, "{f} Hz: {r}");

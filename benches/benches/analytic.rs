@@ -12,7 +12,8 @@
 //!
 //! `frequency_response`: the small-signal transfer at 1000 log-spaced frequencies
 //! (1 Hz–1 MHz) of the Table 2 V in vacuum, by the closed form (target < 5 ms) and by the
-//! finite volumes on the default grid (target < 50 ms), the model built beforehand.
+//! finite volumes on the default grid (target < 50 ms), the model built beforehand; and
+//! the sweeps' displacement cut-off of one design by the closed form.
 
 // criterion_group! generates public functions without documentation.
 #![allow(missing_docs)]
@@ -95,18 +96,37 @@ fn curve(c: &mut Criterion) {
 }
 
 fn frequency_response(c: &mut Criterion) {
+    use criterion::BatchSize;
     let design = V_VACUUM.design();
     let f: Vec<f64> = (0..1000)
         .map(|i| 10f64.powf(6.0 * i as f64 / 999.0))
         .collect();
     let mut g = c.benchmark_group("frequency_response");
-    let a = AnalyticModel::new(&design).unwrap();
+    // A fresh model per iteration (built untimed): what is kept per model (the closed
+    // form's location of the largest rise, the finite volumes' linear system) is timed
+    // once per call, as a first call pays it.
     g.bench_function("analytic_1000", |b| {
-        b.iter(|| black_box(a.transfer(black_box(&f)).unwrap()));
+        b.iter_batched(
+            || AnalyticModel::new(&design).unwrap(),
+            |a| black_box(a.transfer(black_box(&f)).unwrap()),
+            BatchSize::SmallInput,
+        );
     });
-    let v = etact_fv::FvSolver::new(&design, &etact_fv::FvOptions::default()).unwrap();
     g.bench_function("fv_1000", |b| {
-        b.iter(|| black_box(v.transfer(black_box(&f)).unwrap()));
+        b.iter_batched(
+            || etact_fv::FvSolver::new(&design, &etact_fv::FvOptions::default()).unwrap(),
+            |v| black_box(v.transfer(black_box(&f)).unwrap()),
+            BatchSize::SmallInput,
+        );
+    });
+    // The sweeps' cutoff_frequency_Hz and phase_at_cutoff_deg of one design, the model
+    // built untimed.
+    g.bench_function("stroke_cutoff_analytic", |b| {
+        b.iter_batched(
+            || AnalyticModel::new(&design).unwrap(),
+            |a| black_box(etact_actuator::stroke_cutoff(&a).unwrap()),
+            BatchSize::SmallInput,
+        );
     });
     g.finish();
 }

@@ -565,14 +565,19 @@ impl PyDesign {
     /// displacement_m) with magnitude (per drive unit), magnitude_dB, phase_deg (NumPy)
     /// and dc, and cutoff_Hz and phase_at_cutoff_deg keyed by output (None where an
     /// output has no DC response). solver "fv" linearises temperature-dependent laws
-    /// about the DC steady state.
-    #[pyo3(signature = (frequencies, solver="analytic", *, tolerance=None, cells_per_beam=None, rtol=None, atol=None, constant_properties=false))]
+    /// about the DC steady state. mechanics "frame" adds the frame's inertia and
+    /// damping (the resonance); drive "ac" gives the response to a pure AC drive of
+    /// amplitude drive.voltage (or drive.current), at twice its frequency
+    /// (response_frequency_Hz; magnitudes in the output's unit).
+    #[pyo3(signature = (frequencies, solver="analytic", mechanics="linear", drive="small-signal", *, tolerance=None, cells_per_beam=None, rtol=None, atol=None, constant_properties=false))]
     #[allow(clippy::too_many_arguments)]
     fn frequency_response<'py>(
         &self,
         py: Python<'py>,
         frequencies: Vec<f64>,
         solver: &str,
+        mechanics: &str,
+        drive: &str,
         tolerance: Option<f64>,
         cells_per_beam: Option<i64>,
         rtol: Option<f64>,
@@ -592,15 +597,57 @@ impl PyDesign {
         for &f in &frequencies {
             positive("frequencies", f)?;
         }
+        let drive = match drive {
+            "small-signal" => etact::actuator::FrequencyDrive::SmallSignal,
+            "ac" => etact::actuator::FrequencyDrive::Ac,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "drive = {other:?} is not one of \"small-signal\", \"ac\""
+                )));
+            }
+        };
+        let frame = match mechanics {
+            "linear" => false,
+            "frame" => true,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "mechanics = {other:?} is not one of \"linear\", \"frame\" (the small-signal response needs linear mechanics)"
+                )));
+            }
+        };
         let design = &self.design;
         let r = py
             .detach(|| {
                 let model = settings.model(design)?;
-                etact::actuator::FrequencyResponse::compute(model.as_ref(), &frequencies)
+                if frame {
+                    let dynamics = etact::frame::FrameDynamics::new(
+                        design,
+                        &etact::FrameOptions::default(),
+                    )
+                    .map_err(etact::actuator::ModelError::from)?;
+                    etact::actuator::FrequencyResponse::compute_with(
+                        model.as_ref(),
+                        &dynamics,
+                        &frequencies,
+                        drive,
+                    )
+                } else {
+                    let mech = etact::actuator::Mechanics::closed_form(design);
+                    etact::actuator::FrequencyResponse::compute_with(
+                        model.as_ref(),
+                        &mech,
+                        &frequencies,
+                        drive,
+                    )
+                }
             })
             .map_err(model_err)?;
         let out = to_py(py, &r.to_json())?;
         out.set_item("frequency_Hz", PyArray1::from_vec(py, r.frequency_hz.clone()))?;
+        out.set_item(
+            "response_frequency_Hz",
+            PyArray1::from_vec(py, r.response_frequency_hz.clone()),
+        )?;
         for (name, o) in &r.outputs {
             let d = out.get_item(*name)?;
             d.set_item("magnitude", PyArray1::from_vec(py, o.magnitude.clone()))?;

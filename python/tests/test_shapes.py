@@ -237,3 +237,26 @@ def test_frequency_response_is_the_command(cli):
     assert abs(got["beam_mean_rise_K"]["magnitude_dB"][1] + 3.0103) < 1e-3
     with pytest.raises(ValueError, match="frequencies"):
         d.frequency_response([0.0])
+
+
+def test_frequency_response_ac_and_frame_are_the_command(cli):
+    d = etact.Design.paper("V")
+    for kw, args in (({"drive": "ac"}, ["--drive", "ac"]),
+                     ({"mechanics": "frame"}, ["--mechanics", "frame"])):
+        expected = cli.json(
+            "frequency-response", "--frequencies", "10,1e5", "--format", "json",
+            "--params", str(DATA / "paper-table2-v.json"), *args,
+        )
+        got = d.frequency_response([10.0, 1e5], **kw)
+        np.testing.assert_array_equal(
+            got["response_frequency_Hz"], np.array(expected["response_frequency_Hz"])
+        )
+        np.testing.assert_array_equal(
+            got["displacement_m"]["magnitude"], np.array(expected["displacement_m"]["magnitude"])
+        )
+        assert got["cutoff_Hz"] == expected["cutoff_Hz"]
+        assert got["drive"] == expected["drive"]
+    with pytest.raises(ValueError, match="mechanics"):
+        d.frequency_response([1.0], mechanics="nonlinear")
+    with pytest.raises(ValueError, match="drive"):
+        d.frequency_response([1.0], drive="dc")

@@ -44,6 +44,7 @@ mod pareto;
 mod plan;
 mod sample;
 mod spec;
+mod stream;
 mod sweep;
 mod table;
 
@@ -62,6 +63,7 @@ pub use spec::{
     Base, ConstraintSpec, Domain, Frequency, MaxWord, MechanicsName, Method, ObjectiveSpec,
     Objectives, OptimizerSpec, PulseSpec, Sampling, Spec, Vary,
 };
+pub use stream::{Estimate, FileOptions, FileSummary, SEGMENT_DESIGNS, partial_dir};
 pub use sweep::{FileFormat, Shard, SweepResult};
 pub use table::{Column, ColumnData, Table};
 

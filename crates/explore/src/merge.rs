@@ -50,7 +50,13 @@ fn read_part(path: &Path) -> Result<Part, ExploreError> {
             (meta.expect("read with the header"), table)
         }
         FileFormat::Parquet => {
-            let (kv, table) = Table::read_parquet(path)?;
+            let (kv, table) = Table::read_parquet(path).map_err(|e| match e {
+                ExploreError::Parquet(e) => ExploreError::Merge(format!(
+                    "{}: not a readable Parquet file ({e})",
+                    path.display()
+                )),
+                e => e,
+            })?;
             let json = kv
                 .iter()
                 .find(|(k, _)| k == META_KEY)
@@ -77,12 +83,87 @@ pub struct MergeSummary {
     pub designs: usize,
 }
 
+/// Whether two paths name one file (the second need not exist).
+fn same_file(a: &Path, b: &Path) -> bool {
+    let canon = |p: &Path| -> Option<PathBuf> {
+        if let Ok(c) = p.canonicalize() {
+            return Some(c);
+        }
+        let parent = match p.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        Some(parent.canonicalize().ok()?.join(p.file_name()?))
+    };
+    matches!((canon(a), canon(b)), (Some(x), Some(y)) if x == y)
+}
+
+/// Checks a part against its own record: the rows of its shard (all of them without the
+/// filter), its design range, its row count and the checksum of its rows.
+fn verify(p: &Part) -> Result<(), ExploreError> {
+    let bad = |what: String| Err(ExploreError::Merge(format!("{}: {what}", p.path.display())));
+    let Some(rec) = &p.meta.part else {
+        return bad("the part has no record of its rows (written by an older etact?): run its shard again".into());
+    };
+    let s = p.meta.shard.expect("parts have a shard");
+    let expected = (p.meta.designs + s.count - s.index) / s.count;
+    if rec.evaluated != expected {
+        return bad(format!(
+            "records {} designs, shard {}/{} has {expected}",
+            rec.evaluated, s.index, s.count
+        ));
+    }
+    if p.table.rows() != rec.rows {
+        return bad(format!(
+            "{} rows, the part recorded {} when written (truncated or edited?)",
+            p.table.rows(),
+            rec.rows
+        ));
+    }
+    if !p.meta.filter && rec.rows != expected {
+        return bad(format!(
+            "{} rows, shard {}/{} has {expected} designs (an interrupted run?)",
+            rec.rows, s.index, s.count
+        ));
+    }
+    let mut sum = crate::sweep::Fnv64::default();
+    let mut line = String::new();
+    for r in 0..p.table.rows() {
+        line.clear();
+        p.table.csv_row(r, &mut line);
+        sum.update(line.as_bytes());
+    }
+    if sum.hex() != rec.checksum {
+        return bad(format!(
+            "the rows' checksum is {}, the part recorded {} when written (corrupted or edited)",
+            sum.hex(),
+            rec.checksum
+        ));
+    }
+    Ok(())
+}
+
 /// Joins the parts of one sharded sweep (`etact sweep --shard K/N`, CSV or Parquet)
-/// into `out`, byte for byte the file a single run writes. Refuses parts of different
-/// specs, a missing or doubled shard, and rows outside their shard.
+/// into `out`, byte for byte the file a single run writes, under a temporary name
+/// renamed when complete. Refuses parts of different specs, a missing or doubled
+/// shard, rows outside their shard, a part whose rows differ from its record (row
+/// count, checksum), and an output that is one of the parts.
 pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError> {
     if parts.is_empty() {
         return Err(ExploreError::Merge("no parts given".into()));
+    }
+    if let Some(p) = parts.iter().find(|p| same_file(p, out)) {
+        return Err(ExploreError::Merge(format!(
+            "the output {} is one of the parts ({}): give another file",
+            out.display(),
+            p.display()
+        )));
+    }
+    if let Some(p) = parts.iter().find(|p| !p.is_file()) {
+        return Err(ExploreError::Merge(format!(
+            "{}: no such part",
+            p.display()
+        )));
     }
     let parts: Vec<Part> = parts
         .iter()
@@ -91,19 +172,31 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError
     let first = &parts[0];
     let shard_of = |p: &Part| p.meta.shard.expect("parts have a shard");
     let n = shard_of(first).count;
+    for p in &parts {
+        verify(p)?;
+    }
     for p in &parts[1..] {
-        let same = p.meta.spec_hash == first.meta.spec_hash
-            && p.meta.designs == first.meta.designs
-            && p.meta.filter == first.meta.filter
-            && p.meta.pareto == first.meta.pareto;
-        if !same {
-            return Err(ExploreError::Merge(format!(
-                "{} and {} come from different specs (hash {} vs {})",
+        let differ = |what: String| {
+            Err(ExploreError::Merge(format!(
+                "{} and {} come from different specs ({what})",
                 first.path.display(),
                 p.path.display(),
-                first.meta.spec_hash,
-                p.meta.spec_hash
-            )));
+            )))
+        };
+        if p.meta.spec_hash != first.meta.spec_hash {
+            return differ(format!(
+                "spec hash {} vs {}",
+                first.meta.spec_hash, p.meta.spec_hash
+            ));
+        }
+        if p.meta.designs != first.meta.designs {
+            return differ(format!(
+                "{} vs {} designs",
+                first.meta.designs, p.meta.designs
+            ));
+        }
+        if p.meta.filter != first.meta.filter || p.meta.pareto != first.meta.pareto {
+            return differ("the filter or the Pareto objectives differ".into());
         }
         if shard_of(p).count != n {
             return Err(ExploreError::Merge(format!(
@@ -141,10 +234,18 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError
         .map(|(k, _)| format!("{}/{n}", k + 1))
         .collect();
     if !missing.is_empty() {
-        return Err(ExploreError::Merge(format!(
-            "missing shard{} {}",
-            if missing.len() > 1 { "s" } else { "" },
+        let shown = if missing.len() > 8 {
+            format!(
+                "{}, … ({} in all)",
+                missing[..8].join(", "),
+                missing.len()
+            )
+        } else {
             missing.join(", ")
+        };
+        return Err(ExploreError::Merge(format!(
+            "missing shard{} {shown}",
+            if missing.len() > 1 { "s" } else { "" },
         )));
     }
     let designs = first.meta.designs;
@@ -164,8 +265,9 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError
                 .filter(|&i| i < designs && i % n == s.index - 1)
                 .ok_or_else(|| {
                     ExploreError::Merge(format!(
-                        "{}: design {id:?} does not belong to shard {}/{n}",
+                        "{}: design {} does not belong to shard {}/{n}",
                         p.path.display(),
+                        id.map_or_else(|| "(empty)".to_string(), |i| i.to_string()),
                         s.index
                     ))
                 })?;
@@ -194,8 +296,14 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError
     let mut meta = first.meta.clone();
     meta.shard = None;
     meta.columns.clear();
+    meta.part = None;
     add_pareto(&mut merged, &meta.pareto);
-    write_table(&merged, &meta, out)?;
+    let tmp = crate::sweep::temporary_beside(out);
+    if let Err(e) = write_table(&merged, &meta, &tmp) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
+    std::fs::rename(&tmp, out).map_err(|e| ExploreError::io(out, e))?;
     Ok(MergeSummary {
         parts: parts.len(),
         rows: merged.rows(),

@@ -153,8 +153,12 @@ pub enum Purpose {
 enum Designs {
     /// Mixed radix over the variables' lists, the first variable slowest.
     Grid(Vec<usize>),
-    /// One point of the unit cube per design.
-    Points(Vec<Vec<f64>>),
+    /// Latin hypercube points of the unit cube, flat (point-major).
+    Lhs(Vec<f64>),
+    /// Sobol points, each computed from its index.
+    Sobol(crate::sample::Sobol),
+    /// None (an optimisation draws its own points).
+    None,
 }
 
 /// A checked spec, ready to run.
@@ -233,7 +237,7 @@ impl Plan {
         }
         check_drive_and_laws(&base, &vars, solver.as_ref())?;
         let (designs, count) = match purpose {
-            Purpose::Optimize => (Designs::Points(Vec::new()), 0),
+            Purpose::Optimize => (Designs::None, 0),
             Purpose::Sweep => designs(spec, &vars)?,
         };
 
@@ -454,12 +458,21 @@ impl Plan {
                     })
                     .collect()
             }
-            Designs::Points(points) => self
+            Designs::Lhs(points) => {
+                let k = self.vars.len();
+                self.vars
+                    .iter()
+                    .zip(&points[index * k..(index + 1) * k])
+                    .map(|(v, &u)| v.at(u))
+                    .collect()
+            }
+            Designs::Sobol(s) => self
                 .vars
                 .iter()
-                .zip(&points[index])
-                .map(|(v, &u)| v.at(u))
+                .zip(s.point(index))
+                .map(|(v, u)| v.at(u))
                 .collect(),
+            Designs::None => Vec::new(),
         }
     }
 
@@ -753,16 +766,16 @@ fn designs(spec: &Spec, vars: &[Variable]) -> Result<(Designs, usize), ExploreEr
                 return Err(ExploreError::spec("sampling: nothing is varied"));
             }
             let points = if s.method == Method::Lhs {
-                sample::latin_hypercube(n, vars.len(), s.seed.unwrap_or(0))
+                Designs::Lhs(sample::latin_hypercube(n, vars.len(), s.seed.unwrap_or(0)))
             } else {
                 if vars.len() > SOBOL_MAX_DIMS {
                     return Err(ExploreError::spec(format!(
                         "sampling: Sobol takes at most {SOBOL_MAX_DIMS} varied keys"
                     )));
                 }
-                sample::sobol(n, vars.len(), s.seed)
+                Designs::Sobol(sample::Sobol::new(vars.len(), s.seed))
             };
-            Ok((Designs::Points(points), n))
+            Ok((points, n))
         }
     }
 }

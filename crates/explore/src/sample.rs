@@ -38,19 +38,21 @@ impl SplitMix64 {
 
 /// Latin hypercube sample of `n` points in `dims` dimensions: in every dimension each
 /// of the n strata [k/n, (k+1)/n) holds exactly one point, placed uniformly inside it.
-/// `points[i][j]` is coordinate j of point i.
-pub(crate) fn latin_hypercube(n: usize, dims: usize, seed: u64) -> Vec<Vec<f64>> {
+/// Flat, point-major: coordinate j of point i is `points[i·dims + j]`.
+pub(crate) fn latin_hypercube(n: usize, dims: usize, seed: u64) -> Vec<f64> {
     let mut rng = SplitMix64::new(seed);
-    let mut points = vec![vec![0.0; dims]; n];
+    let mut points = vec![0.0; n * dims];
+    let mut strata: Vec<u32> = Vec::new();
     for j in 0..dims {
-        let mut strata: Vec<usize> = (0..n).collect();
+        strata.clear();
+        strata.extend(0..n as u32);
         // Fisher–Yates.
         for i in (1..n).rev() {
             let k = rng.below(i as u64 + 1) as usize;
             strata.swap(i, k);
         }
-        for (i, p) in points.iter_mut().enumerate() {
-            p[j] = (strata[i] as f64 + rng.next_f64()) / n as f64;
+        for (i, &st) in strata.iter().enumerate() {
+            points[i * dims + j] = (f64::from(st) + rng.next_f64()) / n as f64;
         }
     }
     points
@@ -124,41 +126,59 @@ fn directions(dim: usize) -> [u32; BITS] {
     v
 }
 
-/// The first `n` Sobol points in `dims` ≤ [`SOBOL_MAX_DIMS`] dimensions (Gray-code
-/// order, starting at the origin), each coordinate XOR-ed with a random digital shift
-/// drawn from `seed` when one is given (a shift keeps the net's stratification).
-pub(crate) fn sobol(n: usize, dims: usize, seed: Option<u64>) -> Vec<Vec<f64>> {
-    assert!(
-        dims <= SOBOL_MAX_DIMS,
-        "at most {SOBOL_MAX_DIMS} Sobol dimensions"
-    );
-    let dirs: Vec<[u32; BITS]> = (0..dims).map(directions).collect();
-    let shift: Vec<u32> = match seed {
-        Some(s) => {
-            let mut rng = SplitMix64::new(s);
-            (0..dims).map(|_| (rng.next_u64() >> 32) as u32).collect()
-        }
-        None => vec![0; dims],
-    };
-    let mut x = vec![0u32; dims];
-    let mut points = Vec::with_capacity(n);
-    let scale = 1.0 / (1u64 << BITS) as f64;
-    for i in 0..n {
-        if i > 0 {
-            // The index of the lowest zero bit of i − 1 picks the direction to add.
-            let c = (i - 1).trailing_ones() as usize;
-            for (xj, d) in x.iter_mut().zip(&dirs) {
-                *xj ^= d[c];
-            }
-        }
-        points.push(
-            x.iter()
-                .zip(&shift)
-                .map(|(&xj, &sj)| f64::from(xj ^ sj) * scale)
-                .collect(),
+/// A Sobol sequence in `dims` ≤ [`SOBOL_MAX_DIMS`] dimensions (Gray-code order,
+/// starting at the origin), each coordinate XOR-ed with a random digital shift drawn
+/// from `seed` when one is given (a shift keeps the net's stratification). Point i is
+/// computed from i alone — the XOR of the direction integers of the set bits of the
+/// Gray code i ⊕ (i >> 1) — so a sweep holds no table of its points.
+#[derive(Debug, Clone)]
+pub(crate) struct Sobol {
+    dirs: Vec<[u32; BITS]>,
+    shift: Vec<u32>,
+}
+
+impl Sobol {
+    pub(crate) fn new(dims: usize, seed: Option<u64>) -> Self {
+        assert!(
+            dims <= SOBOL_MAX_DIMS,
+            "at most {SOBOL_MAX_DIMS} Sobol dimensions"
         );
+        let dirs: Vec<[u32; BITS]> = (0..dims).map(directions).collect();
+        let shift: Vec<u32> = match seed {
+            Some(s) => {
+                let mut rng = SplitMix64::new(s);
+                (0..dims).map(|_| (rng.next_u64() >> 32) as u32).collect()
+            }
+            None => vec![0; dims],
+        };
+        Self { dirs, shift }
     }
-    points
+
+    /// Point `i` (< 2³²).
+    pub(crate) fn point(&self, i: usize) -> Vec<f64> {
+        let gray = i ^ (i >> 1);
+        let scale = 1.0 / (1u64 << BITS) as f64;
+        self.dirs
+            .iter()
+            .zip(&self.shift)
+            .map(|(d, &sj)| {
+                let mut x = 0u32;
+                let mut g = gray;
+                while g != 0 {
+                    let b = g.trailing_zeros() as usize;
+                    x ^= d[b];
+                    g &= g - 1;
+                }
+                f64::from(x ^ sj) * scale
+            })
+            .collect()
+    }
+}
+
+/// The first `n` points of [`Sobol`].
+pub(crate) fn sobol(n: usize, dims: usize, seed: Option<u64>) -> Vec<Vec<f64>> {
+    let s = Sobol::new(dims, seed);
+    (0..n).map(|i| s.point(i)).collect()
 }
 
 #[cfg(test)]
@@ -209,16 +229,41 @@ mod tests {
         }
     }
 
+    /// Computed from the index alone, the points are those of the recurrence
+    /// x_i = x_{i−1} ⊕ v_c (c the lowest zero bit of i − 1).
+    #[test]
+    fn sobol_by_index_is_the_recurrence() {
+        let dims = 5;
+        let s = Sobol::new(dims, Some(3));
+        let mut x = vec![0u32; dims];
+        let dirs: Vec<[u32; BITS]> = (0..dims).map(directions).collect();
+        for i in 0..5000usize {
+            if i > 0 {
+                let c = (i - 1).trailing_ones() as usize;
+                for (xj, d) in x.iter_mut().zip(&dirs) {
+                    *xj ^= d[c];
+                }
+            }
+            let want: Vec<f64> = x
+                .iter()
+                .zip(&s.shift)
+                .map(|(&a, &b)| f64::from(a ^ b) / (1u64 << BITS) as f64)
+                .collect();
+            assert_eq!(s.point(i), want, "point {i}");
+        }
+    }
+
     #[test]
     fn latin_hypercube_is_stratified_and_seeded() {
         let n = 50;
-        let p = latin_hypercube(n, 3, 11);
+        let flat = latin_hypercube(n, 3, 11);
+        let p: Vec<&[f64]> = flat.chunks(3).collect();
         for j in 0..3 {
             let mut cells: Vec<usize> = p.iter().map(|q| (q[j] * n as f64) as usize).collect();
             cells.sort_unstable();
             assert_eq!(cells, (0..n).collect::<Vec<_>>());
         }
-        assert_eq!(p, latin_hypercube(n, 3, 11));
-        assert_ne!(p, latin_hypercube(n, 3, 12));
+        assert_eq!(flat, latin_hypercube(n, 3, 11));
+        assert_ne!(flat, latin_hypercube(n, 3, 12));
     }
 }

@@ -87,6 +87,44 @@ pub(crate) struct Meta {
     pub(crate) shard: Option<Shard>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub(crate) columns: Vec<(String, Kind)>,
+    /// A part's own record, which merge checks.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) part: Option<PartRecord>,
+}
+
+/// What a part of a sharded sweep records of its rows: the designs of its shard (their
+/// count and the first and last), the rows written (fewer with the filter), and the
+/// FNV-1a 64 checksum of the rows' canonical CSV text.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct PartRecord {
+    pub(crate) evaluated: usize,
+    pub(crate) first_design: Option<usize>,
+    pub(crate) last_design: Option<usize>,
+    pub(crate) rows: usize,
+    pub(crate) checksum: String,
+}
+
+/// FNV-1a, 64 bits: a checksum whose value is fixed by its definition.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct Fnv64(pub(crate) u64);
+
+impl Default for Fnv64 {
+    fn default() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fnv64 {
+    pub(crate) fn update(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= u64::from(b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+
+    pub(crate) fn hex(self) -> String {
+        format!("{:016x}", self.0)
+    }
 }
 
 /// The key of the metadata in a Parquet file, and the prefix of a part's CSV comment.
@@ -111,8 +149,17 @@ pub struct SweepResult {
     pub(crate) meta: Meta,
 }
 
+/// The columns of some evaluated rows and their counts.
+pub(crate) struct Tabulated {
+    pub(crate) table: Table,
+    pub(crate) errors: usize,
+    pub(crate) feasible: usize,
+    /// The least violating design: index, violation, its description.
+    pub(crate) least: Option<(usize, f64, String)>,
+}
+
 /// One evaluated design.
-struct Row {
+pub(crate) struct Row {
     values: Vec<VarValue>,
     outcome: Outcome,
 }
@@ -138,7 +185,7 @@ impl Outcome {
 
 impl Plan {
     /// Evaluates one design: its variable values and its outputs.
-    fn row(&self, index: usize) -> Row {
+    pub(crate) fn row(&self, index: usize) -> Row {
         let values = self.values(index);
         let outcome = self.evaluate_with(&values, &self.settings);
         Row { values, outcome }
@@ -170,6 +217,12 @@ impl Plan {
         let mut cells = Vec::with_capacity(n);
         for (name, o) in &self.outputs {
             cells.push(match ev.value(o) {
+                // A number that is not finite is never written as a value: the design
+                // is an error row naming it.
+                Ok(Cell::Number(x)) if !x.is_finite() => {
+                    errors.push(format!("{name}: not a finite number ({x})"));
+                    None
+                }
                 Ok(c) => Some(c),
                 Err(e) => {
                     errors.push(format!("{name}: {e}"));
@@ -245,7 +298,9 @@ impl Plan {
         Ok(result)
     }
 
-    fn tabulate(&self, indices: &[usize], rows: &[Row], shard: Option<Shard>) -> SweepResult {
+    /// The columns of evaluated rows (`design`, the varied keys, the outputs, `feasible`,
+    /// `error`: no `pareto`, no filter), and their counts.
+    pub(crate) fn columns_of(&self, indices: &[usize], rows: &[Row]) -> Tabulated {
         let mut columns = vec![Column {
             name: "design".into(),
             data: ColumnData::Integer(indices.iter().map(|&i| Some(i as i64)).collect()),
@@ -323,8 +378,17 @@ impl Plan {
             name: "error".into(),
             data: ColumnData::Text(errors),
         });
-        let mut table = Table { columns };
-        let meta = Meta {
+        Tabulated {
+            table: Table { columns },
+            errors: n_errors,
+            feasible: n_feasible,
+            least,
+        }
+    }
+
+    /// The metadata of a sweep's file.
+    pub(crate) fn meta(&self, shard: Option<Shard>) -> Meta {
+        Meta {
             spec_hash: self.hash().to_string(),
             designs: self.design_count(),
             filter: self.filter,
@@ -335,7 +399,14 @@ impl Plan {
                 .collect(),
             shard,
             columns: Vec::new(),
-        };
+            part: None,
+        }
+    }
+
+    fn tabulate(&self, indices: &[usize], rows: &[Row], shard: Option<Shard>) -> SweepResult {
+        let t = self.columns_of(indices, rows);
+        let mut table = t.table;
+        let meta = self.meta(shard);
         if shard.is_none() {
             add_pareto(&mut table, &meta.pareto);
         }
@@ -345,11 +416,11 @@ impl Plan {
         SweepResult {
             table,
             evaluated: rows.len(),
-            errors: n_errors,
-            feasible: n_feasible,
+            errors: t.errors,
+            feasible: t.feasible,
             elapsed: Duration::ZERO,
-            least_violating: (n_feasible == 0 && !rows.is_empty())
-                .then_some(least)
+            least_violating: (t.feasible == 0 && !rows.is_empty())
+                .then_some(t.least)
                 .flatten(),
             meta,
         }
@@ -387,7 +458,7 @@ impl Plan {
 }
 
 /// Keeps the feasible rows.
-fn filter_feasible(t: &Table) -> Table {
+pub(crate) fn filter_feasible(t: &Table) -> Table {
     let keep: Vec<usize> = t
         .flags("feasible")
         .expect("a feasible column")
@@ -427,6 +498,11 @@ pub(crate) fn add_pareto(t: &mut Table, objectives: &[(String, bool)]) {
     for (k, &i) in candidates.iter().enumerate() {
         flag[i] = front[k];
     }
+    insert_pareto(t, flag);
+}
+
+/// Inserts the `pareto` column of these flags before `error`.
+pub(crate) fn insert_pareto(t: &mut Table, flag: Vec<bool>) {
     let at = t
         .columns
         .iter()
@@ -439,6 +515,18 @@ pub(crate) fn add_pareto(t: &mut Table, objectives: &[(String, bool)]) {
             data: ColumnData::Flag(flag),
         },
     );
+}
+
+/// A temporary name beside `path` with its extension (so that its format is known):
+/// `.<stem>.tmp-<pid>.<ext>`, renamed to `path` when complete.
+pub(crate) fn temporary_beside(path: &Path) -> std::path::PathBuf {
+    let stem = path
+        .file_stem()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let ext = path
+        .extension()
+        .map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
+    path.with_file_name(format!(".{stem}.tmp-{}{ext}", std::process::id()))
 }
 
 /// Output formats of a table, from the file name.
@@ -486,8 +574,25 @@ impl SweepResult {
 
 pub(crate) fn write_table(table: &Table, meta: &Meta, path: &Path) -> Result<(), ExploreError> {
     let mut meta = meta.clone();
-    if meta.shard.is_some() {
+    if let Some(s) = meta.shard {
         meta.columns = table.schema();
+        if meta.part.is_none() {
+            let count = (meta.designs + s.count - s.index) / s.count;
+            let mut sum = Fnv64::default();
+            let mut line = String::new();
+            for r in 0..table.rows() {
+                line.clear();
+                table.csv_row(r, &mut line);
+                sum.update(line.as_bytes());
+            }
+            meta.part = Some(PartRecord {
+                evaluated: count,
+                first_design: (count > 0).then_some(s.index - 1),
+                last_design: (count > 0).then(|| s.index - 1 + s.count * (count - 1)),
+                rows: table.rows(),
+                checksum: sum.hex(),
+            });
+        }
     }
     let json = serde_json::to_string(&meta).expect("metadata serialises");
     match FileFormat::of(path)? {
@@ -500,6 +605,51 @@ pub(crate) fn write_table(table: &Table, meta: &Meta, path: &Path) -> Result<(),
                 .and_then(|()| std::io::Write::flush(&mut w))
                 .map_err(|e| ExploreError::io(path, e))
         }
-        FileFormat::Parquet => table.write_parquet(path, &[(META_KEY.to_string(), json)]),
+        FileFormat::Parquet => {
+            write_parquet_by_segment(
+                table,
+                meta.designs,
+                meta.shard,
+                path,
+                &[(META_KEY.to_string(), json)],
+            )
+        }
     }
+}
+
+/// A whole sweep's table as Parquet with the row groups a streamed sweep writes: one
+/// per [`crate::stream::SEGMENT_DESIGNS`] designs of the sweep (or of the shard), empty
+/// where the filter kept none.
+fn write_parquet_by_segment(
+    table: &Table,
+    designs: usize,
+    shard: Option<Shard>,
+    path: &Path,
+    kv: &[(String, String)],
+) -> Result<(), ExploreError> {
+    let seg = crate::stream::SEGMENT_DESIGNS;
+    let mut sink = crate::table::ParquetSink::create(path, &table.schema(), kv)?;
+    // The position of each row's design in the shard's order.
+    let (offset, stride, count) = match shard {
+        None => (0, 1, designs),
+        Some(s) => (s.index - 1, s.count, (designs + s.count - s.index) / s.count),
+    };
+    let ids: Vec<usize> = match table.column("design") {
+        Some(ColumnData::Integer(v)) => v
+            .iter()
+            .map(|x| (x.unwrap_or(0) as usize).saturating_sub(offset) / stride)
+            .collect(),
+        _ => (0..table.rows()).collect(),
+    };
+    let segments = count.div_ceil(seg).max(1);
+    let mut start = 0;
+    for k in 0..segments {
+        let mut end = start;
+        while end < ids.len() && ids[end] / seg == k {
+            end += 1;
+        }
+        sink.write_range(table, start, end)?;
+        start = end;
+    }
+    sink.close()
 }

@@ -196,41 +196,57 @@ impl Table {
     /// Writes the table as CSV with a header row; `comment`, if any, is a first line
     /// starting with `#` (parts of a sharded sweep carry their metadata there).
     pub fn write_csv(&self, mut w: impl Write, comment: Option<&str>) -> io::Result<()> {
+        self.write_csv_header(&mut w, comment)?;
+        self.write_csv_rows(w)
+    }
+
+    /// The CSV comment line (if any) and the header row.
+    pub(crate) fn write_csv_header(&self, mut w: impl Write, comment: Option<&str>) -> io::Result<()> {
         if let Some(c) = comment {
             writeln!(w, "# {c}")?;
         }
         let names: Vec<String> = self.columns.iter().map(|c| quote(&c.name)).collect();
-        writeln!(w, "{}", names.join(","))?;
+        writeln!(w, "{}", names.join(","))
+    }
+
+    /// The CSV rows, without a header.
+    pub(crate) fn write_csv_rows(&self, mut w: impl Write) -> io::Result<()> {
         let mut line = String::new();
         for r in 0..self.rows() {
             line.clear();
-            for (j, c) in self.columns.iter().enumerate() {
-                if j > 0 {
-                    line.push(',');
-                }
-                use std::fmt::Write as _;
-                match &c.data {
-                    ColumnData::Number(v) if v[r].is_nan() => {}
-                    ColumnData::Number(v) => {
-                        let _ = write!(line, "{:e}", v[r]);
-                    }
-                    ColumnData::Integer(v) => {
-                        if let Some(x) = v[r] {
-                            let _ = write!(line, "{x}");
-                        }
-                    }
-                    ColumnData::Flag(v) => line.push_str(if v[r] { "true" } else { "false" }),
-                    ColumnData::Text(v) => {
-                        if let Some(s) = &v[r] {
-                            line.push_str(&quote(s));
-                        }
-                    }
-                }
-            }
-            line.push('\n');
+            self.csv_row(r, &mut line);
             w.write_all(line.as_bytes())?;
         }
         Ok(())
+    }
+
+    /// Row `r` as one CSV line, with its line break (the canonical text of a row: what
+    /// a part's checksum covers, whatever its format).
+    pub(crate) fn csv_row(&self, r: usize, line: &mut String) {
+        use std::fmt::Write as _;
+        for (j, c) in self.columns.iter().enumerate() {
+            if j > 0 {
+                line.push(',');
+            }
+            match &c.data {
+                ColumnData::Number(v) if v[r].is_nan() => {}
+                ColumnData::Number(v) => {
+                    let _ = write!(line, "{:e}", v[r]);
+                }
+                ColumnData::Integer(v) => {
+                    if let Some(x) = v[r] {
+                        let _ = write!(line, "{x}");
+                    }
+                }
+                ColumnData::Flag(v) => line.push_str(if v[r] { "true" } else { "false" }),
+                ColumnData::Text(v) => {
+                    if let Some(s) = &v[r] {
+                        line.push_str(&quote(s));
+                    }
+                }
+            }
+        }
+        line.push('\n');
     }
 
     /// Reads a CSV written by [`Table::write_csv`], with the column kinds given; returns
@@ -299,81 +315,25 @@ impl Table {
     }
 
     /// Writes the table as Parquet (uncompressed, dictionary-encoded where it helps),
-    /// with `metadata` as key–value pairs of the file.
+    /// with `metadata` as key–value pairs of the file, in row groups of 2²⁰ rows.
     pub fn write_parquet(
         &self,
         path: &Path,
         metadata: &[(String, String)],
     ) -> Result<(), ExploreError> {
-        let fields: Vec<Arc<Type>> = self
-            .columns
-            .iter()
-            .map(|c| {
-                let (physical, converted, rep) = match c.data {
-                    ColumnData::Number(_) => (
-                        PhysicalType::DOUBLE,
-                        ConvertedType::NONE,
-                        Repetition::OPTIONAL,
-                    ),
-                    ColumnData::Integer(_) => (
-                        PhysicalType::INT64,
-                        ConvertedType::INT_64,
-                        Repetition::OPTIONAL,
-                    ),
-                    ColumnData::Flag(_) => (
-                        PhysicalType::BOOLEAN,
-                        ConvertedType::NONE,
-                        Repetition::REQUIRED,
-                    ),
-                    ColumnData::Text(_) => (
-                        PhysicalType::BYTE_ARRAY,
-                        ConvertedType::UTF8,
-                        Repetition::OPTIONAL,
-                    ),
-                };
-                Type::primitive_type_builder(&c.name, physical)
-                    .with_converted_type(converted)
-                    .with_repetition(rep)
-                    .build()
-                    .map(Arc::new)
-            })
-            .collect::<Result<_, _>>()?;
-        let schema = Arc::new(
-            Type::group_type_builder("etact_sweep")
-                .with_fields(fields)
-                .build()?,
-        );
-        let kv = metadata
-            .iter()
-            .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
-            .collect();
-        let props = Arc::new(
-            WriterProperties::builder()
-                .set_key_value_metadata(Some(kv))
-                .build(),
-        );
-        let file = File::create(path).map_err(|e| ExploreError::io(path, e))?;
-        let mut writer = SerializedFileWriter::new(BufWriter::new(file), schema, props)?;
+        let mut w = ParquetSink::create(path, &self.schema(), metadata)?;
         let rows = self.rows();
         let chunk = 1 << 20;
         let mut start = 0;
-        while start < rows || (rows == 0 && start == 0) {
+        loop {
             let end = (start + chunk).min(rows);
-            let mut rg = writer.next_row_group()?;
-            let mut columns = self.columns.iter();
-            while let Some(mut cw) = rg.next_column()? {
-                let c = columns.next().expect("one writer per column");
-                write_column(cw.untyped(), &c.data, start, end)?;
-                cw.close()?;
-            }
-            rg.close()?;
-            if rows == 0 {
+            w.write_range(self, start, end)?;
+            if end >= rows {
                 break;
             }
             start = end;
         }
-        writer.close()?;
-        Ok(())
+        w.close()
     }
 
     /// Reads a Parquet file written by [`Table::write_parquet`] and its key–value
@@ -420,6 +380,99 @@ impl Table {
             }
         }
         Ok((kv, table))
+    }
+}
+
+/// A Parquet file written row group by row group: what a streamed sweep writes.
+pub(crate) struct ParquetSink {
+    writer: SerializedFileWriter<BufWriter<File>>,
+    path: std::path::PathBuf,
+}
+
+impl ParquetSink {
+    /// Creates the file with the columns of `schema` and the key–value `metadata`.
+    pub(crate) fn create(
+        path: &Path,
+        schema: &[(String, Kind)],
+        metadata: &[(String, String)],
+    ) -> Result<Self, ExploreError> {
+        let fields: Vec<Arc<Type>> = schema
+            .iter()
+            .map(|(name, kind)| {
+                let (physical, converted, rep) = match kind {
+                    Kind::Number => (
+                        PhysicalType::DOUBLE,
+                        ConvertedType::NONE,
+                        Repetition::OPTIONAL,
+                    ),
+                    Kind::Integer => (
+                        PhysicalType::INT64,
+                        ConvertedType::INT_64,
+                        Repetition::OPTIONAL,
+                    ),
+                    Kind::Flag => (
+                        PhysicalType::BOOLEAN,
+                        ConvertedType::NONE,
+                        Repetition::REQUIRED,
+                    ),
+                    Kind::Text => (
+                        PhysicalType::BYTE_ARRAY,
+                        ConvertedType::UTF8,
+                        Repetition::OPTIONAL,
+                    ),
+                };
+                Type::primitive_type_builder(name, physical)
+                    .with_converted_type(converted)
+                    .with_repetition(rep)
+                    .build()
+                    .map(Arc::new)
+            })
+            .collect::<Result<_, _>>()?;
+        let schema = Arc::new(
+            Type::group_type_builder("etact_sweep")
+                .with_fields(fields)
+                .build()?,
+        );
+        let kv = metadata
+            .iter()
+            .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
+            .collect();
+        let props = Arc::new(
+            WriterProperties::builder()
+                .set_key_value_metadata(Some(kv))
+                .build(),
+        );
+        let file = File::create(path).map_err(|e| ExploreError::io(path, e))?;
+        let writer = SerializedFileWriter::new(BufWriter::new(file), schema, props)?;
+        Ok(Self {
+            writer,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Rows `start..end` of `t` as one row group (columns in the file's order).
+    pub(crate) fn write_range(
+        &mut self,
+        t: &Table,
+        start: usize,
+        end: usize,
+    ) -> Result<(), ExploreError> {
+        let mut rg = self.writer.next_row_group()?;
+        let mut columns = t.columns.iter();
+        while let Some(mut cw) = rg.next_column()? {
+            let c = columns.next().expect("one writer per column");
+            write_column(cw.untyped(), &c.data, start, end)?;
+            cw.close()?;
+        }
+        rg.close()?;
+        Ok(())
+    }
+
+    /// Writes the footer and flushes the file.
+    pub(crate) fn close(self) -> Result<(), ExploreError> {
+        let path = self.path.clone();
+        let mut inner = self.writer.into_inner()?;
+        inner.flush().map_err(|e| ExploreError::io(&path, e))
     }
 }
 

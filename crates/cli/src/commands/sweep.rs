@@ -43,6 +43,18 @@ pub struct SweepArgs {
     /// `etact sweep merge`.
     #[arg(long, value_name = "K/N|slurm")]
     shard: Option<String>,
+    /// Continue an interrupted sweep into --out (killed, or out of time on a cluster
+    /// node) after its last complete segment; start afresh if there is none. The file
+    /// is then byte for byte that of an uninterrupted run.
+    #[arg(long)]
+    resume: bool,
+    /// Overwrite an existing --out, and discard an interrupted sweep of it.
+    #[arg(long)]
+    force: bool,
+    /// Run even when the up-front estimate is over an hour or the output would not fit
+    /// on the disk.
+    #[arg(long)]
+    yes: bool,
     #[command(flatten)]
     solver: SolverArgs,
 }
@@ -63,6 +75,9 @@ struct MergeArgs {
     /// Output file, .csv or .parquet.
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
+    /// Overwrite an existing --out.
+    #[arg(long)]
+    force: bool,
 }
 
 impl From<ExploreError> for Failure {
@@ -81,10 +96,25 @@ pub fn plan(path: &Path, purpose: Purpose, solver: &SolverArgs) -> Result<Plan, 
     Ok(Plan::new(&spec, &dir, purpose, Some(solver.settings()?))?)
 }
 
+/// Refuses an existing output without --force.
+fn fresh(flag: &str, path: &Path, force: bool) -> Result<(), Failure> {
+    if path.exists() && !force {
+        return Err(Failure::input(format!(
+            "{flag} {} exists: --force overwrites it",
+            path.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Above this estimate the sweep asks for --yes \[s\].
+const CONFIRM_SECONDS: f64 = 3600.0;
+
 /// Runs the command.
 pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     if let Some(SweepCommand::Merge(m)) = &a.command {
         writable("merge --out", &m.out)?;
+        fresh("merge --out", &m.out, m.force)?;
         let s = merge(&m.parts, &m.out)?;
         writeln!(
             out,
@@ -101,6 +131,15 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     };
     etact_explore::FileFormat::of(path)?;
     writable("--out", path)?;
+    fresh("--out", path, a.force)?;
+    let partial = etact_explore::partial_dir(path);
+    if partial.exists() && !a.resume && !a.force {
+        return Err(Failure::input(format!(
+            "--out {}: an interrupted sweep of it is in {}: --resume continues it, --force discards it",
+            path.display(),
+            partial.display()
+        )));
+    }
     let shard = match a.shard.as_deref() {
         None => None,
         Some("slurm") => {
@@ -115,28 +154,84 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     let to_do = shard.map_or(plan.design_count(), |s| {
         (plan.design_count() + s.count - s.index) / s.count
     });
-    let bar = progress::bar(to_do, "sweep");
-    let tick = |n: u64| bar.inc(n);
     let threads = a.threads.map(usize::from);
-    let cpu_before = cpu_seconds();
-    let started = std::time::Instant::now();
-    let result = plan.run_on(threads, shard, Some(&tick))?;
-    let cpu = cpu_seconds().zip(cpu_before).map(|(b, a)| b - a);
-    bar.finish_and_clear();
-    result.write(path)?;
-    let total = started.elapsed().as_secs_f64();
-    let threads = threads.unwrap_or_else(|| {
+    let n_threads = threads.unwrap_or_else(|| {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
     });
-    let secs = result.elapsed.as_secs_f64();
-    let rate = result.evaluated as f64 / secs.max(1e-9);
+    let estimate = plan.estimate(shard, to_do);
+    let seconds = estimate.seconds_per_design * to_do as f64 / n_threads as f64;
+    let bytes = estimate.bytes_per_row * to_do as f64;
+    let free = free_bytes(path);
+    eprintln!(
+        "etact: estimate: {to_do} designs × {:.3e} s (measured on {} of them) on {n_threads} thread{} ≈ {}; output about {} (CSV){}",
+        estimate.seconds_per_design,
+        estimate.sampled,
+        if n_threads == 1 { "" } else { "s" },
+        progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15))),
+        bytes_text(bytes),
+        free.map_or(String::new(), |f| format!(", {} free", bytes_text(f)))
+    );
+    // The segments and the file, side by side for a moment: twice the output.
+    let too_big = free.is_some_and(|f| 2.0 * bytes > f);
+    if (seconds > CONFIRM_SECONDS || too_big) && !a.yes {
+        return Err(Failure::input(format!(
+            "the sweep would {}: --yes runs it anyway (or shard it: --shard K/N)",
+            if too_big {
+                format!(
+                    "need about {} of disk for its output beside {} free",
+                    bytes_text(2.0 * bytes),
+                    bytes_text(free.unwrap_or(0.0))
+                )
+            } else {
+                format!("take about {}", progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15))))
+            }
+        )));
+    }
+    let bar = progress::bar(to_do, "sweep");
+    // Without a terminal (a batch job's log), a line a minute.
+    let log = (bar.is_hidden()).then(|| {
+        std::sync::Mutex::new((std::time::Instant::now(), std::time::Instant::now(), 0u64))
+    });
+    let tick = |n: u64| {
+        bar.inc(n);
+        if let Some(log) = &log {
+            let mut g = log.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            g.2 += n;
+            if g.1.elapsed().as_secs_f64() >= 60.0 {
+                g.1 = std::time::Instant::now();
+                let done = g.2;
+                let t = g.0.elapsed().as_secs_f64();
+                let left = t / done.max(1) as f64 * to_do.saturating_sub(done as usize) as f64;
+                eprintln!(
+                    "etact: sweep: {done} of {to_do} designs ({:.1} %), about {} left",
+                    100.0 * done as f64 / to_do.max(1) as f64,
+                    progress::human(std::time::Duration::from_secs_f64(left.min(1e15)))
+                );
+            }
+        }
+    };
+    let cpu_before = cpu_seconds();
+    let options = etact_explore::FileOptions {
+        shard,
+        resume: a.resume,
+        overwrite: a.force,
+    };
+    let result = etact_explore::with_threads(threads, || {
+        plan.run_to_file(path, options, Some(&tick))
+    })??;
+    let cpu = cpu_seconds().zip(cpu_before).map(|(b, a)| b - a);
+    bar.finish_and_clear();
+    let total = result.elapsed.as_secs_f64();
+    let secs = result.compute.as_secs_f64();
+    let computed = result.evaluated - result.resumed;
+    let rate = computed as f64 / secs.max(1e-9);
     // Per CPU-second: the rate per core whatever else shares the machine.
     let per_cpu = cpu.filter(|c| *c > 0.05).map_or(String::new(), |c| {
-        format!(", {:.0} per CPU-second", result.evaluated as f64 / c)
+        format!(", {:.0} per CPU-second", computed as f64 / c)
     });
     writeln!(
         out,
-        "{} designs{} in {secs:.3} s ({total:.3} s with writing): {rate:.0} designs/s on {threads} thread{} ({:.0} designs/s/thread{per_cpu}); {} with an error, {} feasible; wrote {}",
+        "{} designs{}{} in {secs:.3} s ({total:.3} s with writing): {rate:.0} designs/s on {n_threads} thread{} ({:.0} designs/s/thread{per_cpu}); {} with an error, {} feasible; wrote {} rows to {}{}",
         result.evaluated,
         shard.map_or(String::new(), |s| format!(
             " (shard {}/{} of {})",
@@ -144,11 +239,18 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
             s.count,
             plan.design_count()
         )),
-        if threads == 1 { "" } else { "s" },
-        rate / threads as f64,
+        if result.resumed > 0 {
+            format!(" ({} resumed from the interrupted run)", result.resumed)
+        } else {
+            String::new()
+        },
+        if n_threads == 1 { "" } else { "s" },
+        rate / n_threads as f64,
         result.errors,
         result.feasible,
-        path.display()
+        result.rows,
+        path.display(),
+        peak_memory().map_or(String::new(), |m| format!("; peak memory {}", bytes_text(m)))
     )?;
     if shard.is_none() && !plan.constraints().is_empty() {
         if let Some(e) = result.infeasible() {
@@ -156,6 +258,42 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         }
     }
     Ok(())
+}
+
+/// A size in B, kB, MB, GB.
+fn bytes_text(b: f64) -> String {
+    if b < 1e3 {
+        format!("{b:.0} B")
+    } else if b < 1e6 {
+        format!("{:.1} kB", b / 1e3)
+    } else if b < 1e9 {
+        format!("{:.1} MB", b / 1e6)
+    } else {
+        format!("{:.2} GB", b / 1e9)
+    }
+}
+
+/// Free space for an unprivileged user in the directory of `path` \[B\].
+fn free_bytes(path: &Path) -> Option<f64> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let c = std::ffi::CString::new(dir.as_os_str().as_encoded_bytes()).ok()?;
+    let mut s: libc::statvfs = unsafe { std::mem::zeroed() };
+    // SAFETY: a valid C string and a zeroed statvfs the call fills.
+    if unsafe { libc::statvfs(c.as_ptr(), &mut s) } != 0 {
+        return None;
+    }
+    Some(s.f_bavail as f64 * s.f_frsize as f64)
+}
+
+/// The process's peak resident memory \[B\] (Linux: VmHWM).
+fn peak_memory() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
 }
 
 /// User + system CPU time of this process so far \[s\] (Linux; `None` elsewhere), in the

@@ -94,6 +94,7 @@ fn sweep(vary: &str) -> std::process::Output {
     let out = dir.join("s.csv");
     let run = etact(&[
         "sweep",
+        "--force",
         "--spec",
         spec.to_str().unwrap(),
         "--out",
@@ -230,6 +231,7 @@ fn line_beam_sweep_rows_equal_the_summary_with_nonlinear_mechanics() {
     let out = dir.join("s.csv");
     let run = etact(&[
         "sweep",
+        "--force",
         "--spec",
         spec.to_str().unwrap(),
         "--out",
@@ -622,7 +624,7 @@ fn an_unwritable_sweep_output_is_refused_first() {
         (under_file.display().to_string(), "is not a directory"),
         (dir.display().to_string(), "is a directory"),
     ] {
-        let run = etact(&["sweep", "--spec", &spec, "--out", &out]);
+        let run = etact(&["sweep", "--force", "--spec", &spec, "--out", &out]);
         assert_eq!(run.status.code(), Some(2), "{out}");
         let err = String::from_utf8(run.stderr).unwrap();
         assert!(err.contains(needle) && err.contains(&out), "{out}: {err}");

@@ -105,6 +105,7 @@ fn a_sweep_over_pitch_and_pressure_equals_summary() {
     let csv = dir.join("s.csv");
     let out = etact(&[
         "sweep",
+        "--force",
         "--spec",
         spec.to_str().unwrap(),
         "--out",

@@ -5,6 +5,7 @@ mod cli {
     pub mod common;
     mod corners;
     mod cross_section;
+    mod durable;
     mod golden;
     mod laws;
     mod mechanics;

@@ -103,7 +103,10 @@ fn same_file(a: &Path, b: &Path) -> bool {
 fn verify(p: &Part) -> Result<(), ExploreError> {
     let bad = |what: String| Err(ExploreError::Merge(format!("{}: {what}", p.path.display())));
     let Some(rec) = &p.meta.part else {
-        return bad("the part has no record of its rows (written by an older etact?): run its shard again".into());
+        return bad(
+            "the part has no record of its rows (written by an older etact?): run its shard again"
+                .into(),
+        );
     };
     let s = p.meta.shard.expect("parts have a shard");
     let expected = (p.meta.designs + s.count - s.index) / s.count;
@@ -235,11 +238,7 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError
         .collect();
     if !missing.is_empty() {
         let shown = if missing.len() > 8 {
-            format!(
-                "{}, … ({} in all)",
-                missing[..8].join(", "),
-                missing.len()
-            )
+            format!("{}, … ({} in all)", missing[..8].join(", "), missing.len())
         } else {
             missing.join(", ")
         };

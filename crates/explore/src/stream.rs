@@ -495,7 +495,9 @@ fn read_segment(p: &Path) -> Result<(Vec<(String, String)>, Table), ExploreError
 fn design_ids(t: &Table) -> Result<Vec<i64>, ExploreError> {
     match t.column("design") {
         Some(ColumnData::Integer(v)) => Ok(v.iter().map(|x| x.unwrap_or(-1)).collect()),
-        _ => Err(ExploreError::Merge("a segment without a design column".into())),
+        _ => Err(ExploreError::Merge(
+            "a segment without a design column".into(),
+        )),
     }
 }
 
@@ -528,7 +530,9 @@ fn write_from_segments(
             let mut w = std::io::BufWriter::new(f);
             let io = |e| ExploreError::io(tmp, e);
             let comment = meta.shard.is_some().then(|| format!("{META_KEY} {json}"));
-            first.write_csv_header(&mut w, comment.as_deref()).map_err(io)?;
+            first
+                .write_csv_header(&mut w, comment.as_deref())
+                .map_err(io)?;
             first.write_csv_rows(&mut w).map_err(io)?;
             for k in 1..segments {
                 let (_, t) = read_segment(&segment_path(dir, k))?;
@@ -537,7 +541,8 @@ fn write_from_segments(
             std::io::Write::flush(&mut w).map_err(io)?;
         }
         FileFormat::Parquet => {
-            let mut sink = ParquetSink::create(tmp, &first.schema(), &[(META_KEY.to_string(), json)])?;
+            let mut sink =
+                ParquetSink::create(tmp, &first.schema(), &[(META_KEY.to_string(), json)])?;
             sink.write_range(&first, 0, first.rows())?;
             for k in 1..segments {
                 let (_, t) = read_segment(&segment_path(dir, k))?;

@@ -605,15 +605,13 @@ pub(crate) fn write_table(table: &Table, meta: &Meta, path: &Path) -> Result<(),
                 .and_then(|()| std::io::Write::flush(&mut w))
                 .map_err(|e| ExploreError::io(path, e))
         }
-        FileFormat::Parquet => {
-            write_parquet_by_segment(
-                table,
-                meta.designs,
-                meta.shard,
-                path,
-                &[(META_KEY.to_string(), json)],
-            )
-        }
+        FileFormat::Parquet => write_parquet_by_segment(
+            table,
+            meta.designs,
+            meta.shard,
+            path,
+            &[(META_KEY.to_string(), json)],
+        ),
     }
 }
 
@@ -632,7 +630,11 @@ fn write_parquet_by_segment(
     // The position of each row's design in the shard's order.
     let (offset, stride, count) = match shard {
         None => (0, 1, designs),
-        Some(s) => (s.index - 1, s.count, (designs + s.count - s.index) / s.count),
+        Some(s) => (
+            s.index - 1,
+            s.count,
+            (designs + s.count - s.index) / s.count,
+        ),
     };
     let ids: Vec<usize> = match table.column("design") {
         Some(ColumnData::Integer(v)) => v

@@ -201,7 +201,11 @@ impl Table {
     }
 
     /// The CSV comment line (if any) and the header row.
-    pub(crate) fn write_csv_header(&self, mut w: impl Write, comment: Option<&str>) -> io::Result<()> {
+    pub(crate) fn write_csv_header(
+        &self,
+        mut w: impl Write,
+        comment: Option<&str>,
+    ) -> io::Result<()> {
         if let Some(c) = comment {
             writeln!(w, "# {c}")?;
         }

@@ -183,7 +183,10 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
                     bytes_text(free.unwrap_or(0.0))
                 )
             } else {
-                format!("take about {}", progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15))))
+                format!(
+                    "take about {}",
+                    progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15)))
+                )
             }
         )));
     }
@@ -195,7 +198,9 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     let tick = |n: u64| {
         bar.inc(n);
         if let Some(log) = &log {
-            let mut g = log.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            let mut g = log
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
             g.2 += n;
             if g.1.elapsed().as_secs_f64() >= 60.0 {
                 g.1 = std::time::Instant::now();
@@ -216,9 +221,8 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         resume: a.resume,
         overwrite: a.force,
     };
-    let result = etact_explore::with_threads(threads, || {
-        plan.run_to_file(path, options, Some(&tick))
-    })??;
+    let result =
+        etact_explore::with_threads(threads, || plan.run_to_file(path, options, Some(&tick)))??;
     let cpu = cpu_seconds().zip(cpu_before).map(|(b, a)| b - a);
     bar.finish_and_clear();
     let total = result.elapsed.as_secs_f64();
@@ -250,7 +254,10 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         result.feasible,
         result.rows,
         path.display(),
-        peak_memory().map_or(String::new(), |m| format!("; peak memory {}", bytes_text(m)))
+        peak_memory().map_or(String::new(), |m| format!(
+            "; peak memory {}",
+            bytes_text(m)
+        ))
     )?;
     if shard.is_none() && !plan.constraints().is_empty() {
         if let Some(e) = result.infeasible() {

@@ -112,7 +112,14 @@ fn rows_equal_summary_to_the_last_digit() {
         );
         let spec = write(&dir, "s.json", &spec);
         let csv = dir.join("s.csv");
-        run_ok(&["sweep", "--force", "--spec", &spec, "--out", csv.to_str().unwrap()]);
+        run_ok(&[
+            "sweep",
+            "--force",
+            "--spec",
+            &spec,
+            "--out",
+            csv.to_str().unwrap(),
+        ]);
         let (header, rows) = read_csv(&csv);
         assert_eq!(rows.len(), 10);
         let col = |name: &str| header.iter().position(|h| h == name).unwrap();
@@ -186,7 +193,14 @@ fn four_shards_merge_to_one_run() {
     let spec = write(&dir, "s.json", &spec);
     for ext in ["csv", "parquet"] {
         let single = dir.join(format!("single.{ext}"));
-        run_ok(&["sweep", "--force", "--spec", &spec, "--out", single.to_str().unwrap()]);
+        run_ok(&[
+            "sweep",
+            "--force",
+            "--spec",
+            &spec,
+            "--out",
+            single.to_str().unwrap(),
+        ]);
         let mut parts = Vec::new();
         for k in 1..=4 {
             let p = dir.join(format!("part{k}.{ext}"));
@@ -205,7 +219,13 @@ fn four_shards_merge_to_one_run() {
             parts.push(p.to_str().unwrap().to_string());
         }
         let merged = dir.join(format!("merged.{ext}"));
-        let mut args = vec!["sweep", "merge", "--force", "--out", merged.to_str().unwrap()];
+        let mut args = vec![
+            "sweep",
+            "merge",
+            "--force",
+            "--out",
+            merged.to_str().unwrap(),
+        ];
         // Any order.
         args.extend([&parts[2], &parts[0], &parts[3], &parts[1]].map(String::as_str));
         run_ok(&args);
@@ -216,7 +236,13 @@ fn four_shards_merge_to_one_run() {
         );
         // Missing and doubled parts.
         let bad = |parts: &[&str], needle: &str| {
-            let mut args = vec!["sweep", "merge", "--force", "--out", merged.to_str().unwrap()];
+            let mut args = vec![
+                "sweep",
+                "merge",
+                "--force",
+                "--out",
+                merged.to_str().unwrap(),
+            ];
             args.extend_from_slice(parts);
             let out = etact(&args);
             let msg = String::from_utf8_lossy(&out.stderr);
@@ -277,7 +303,14 @@ fn shard_from_slurm_environment() {
     let spec = write(&dir, "s.json", &spec);
     let out = dir.join("p.csv");
     let run = std::process::Command::new(env!("CARGO_BIN_EXE_etact"))
-        .args(["sweep", "--force", "--spec", &spec, "--out", out.to_str().unwrap()])
+        .args([
+            "sweep",
+            "--force",
+            "--spec",
+            &spec,
+            "--out",
+            out.to_str().unwrap(),
+        ])
         .args(["--shard", "slurm"])
         .env("SLURM_ARRAY_TASK_ID", "1")
         .env("SLURM_ARRAY_TASK_COUNT", "2")
@@ -375,7 +408,14 @@ fn bad_specs_exit_2() {
         ),
     );
     let csv = dir.join("o.csv");
-    run_ok(&["sweep", "--force", "--spec", &spec, "--out", csv.to_str().unwrap()]);
+    run_ok(&[
+        "sweep",
+        "--force",
+        "--spec",
+        &spec,
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
     let text = std::fs::read_to_string(&csv).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert!(
@@ -406,7 +446,14 @@ fn optimize_finds_the_grid_optimum() {
     );
     let grid = write(&dir, "grid.json", &format!("{{{body}}}"));
     let csv = dir.join("grid.csv");
-    run_ok(&["sweep", "--force", "--spec", &grid, "--out", csv.to_str().unwrap()]);
+    run_ok(&[
+        "sweep",
+        "--force",
+        "--spec",
+        &grid,
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
     let (header, rows) = read_csv(&csv);
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     let f = |r: &Vec<String>, c: &str| r[col(c)].parse::<f64>().unwrap();
@@ -647,7 +694,14 @@ fn sweeps_the_models_cannot_answer_exit_2() {
         );
         let spec = write(&dir, "s.json", &spec);
         let csv = dir.join("r.csv");
-        let out = etact(&["sweep", "--force", "--spec", &spec, "--out", csv.to_str().unwrap()]);
+        let out = etact(&[
+            "sweep",
+            "--force",
+            "--spec",
+            &spec,
+            "--out",
+            csv.to_str().unwrap(),
+        ]);
         assert_eq!(out.status.code(), Some(2), "{vary}");
         let msg = String::from_utf8_lossy(&out.stderr);
         assert!(msg.contains(expected), "{msg}");

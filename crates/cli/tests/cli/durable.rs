@@ -1,0 +1,405 @@
+//! Nothing lost: a sweep killed (SIGKILL) or interrupted (SIGINT) leaves no file at its
+//! output's name, and `--resume` then writes the file byte for byte as an uninterrupted
+//! run (CSV and Parquet, 10⁵ designs); existing files are kept without `--force`; two
+//! sweeps cannot write one file; corrupted or truncated parts are refused by name; a
+//! sweep says what it will cost before it starts and asks before a long one.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use super::common::{data, etact};
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("etact-durable-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = etact(args);
+    assert!(
+        out.status.success(),
+        "etact {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Exit 2 with `needle` on one error line.
+fn refused(args: &[&str], needle: &str) {
+    let out = etact(args);
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {msg}");
+    let errors: Vec<&str> = msg
+        .lines()
+        .filter(|l| l.starts_with("etact: error"))
+        .collect();
+    assert_eq!(errors.len(), 1, "{msg}");
+    assert!(errors[0].contains(needle), "{args:?}: {msg}");
+}
+
+fn spawn(args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_etact"))
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("run etact")
+}
+
+/// Waits until `path` exists (at most 60 s).
+fn wait_for(path: &Path) {
+    let t0 = Instant::now();
+    while !path.exists() {
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "{} never appeared",
+            path.display()
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+fn signal(child: &Child, sig: &str) {
+    let status = Command::new("kill")
+        .args([sig, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+}
+
+/// The 10⁵-design Sobol sweep of the shipped data, Pareto flags included.
+fn spec(dir: &Path) -> String {
+    let text = std::fs::read_to_string(data("sweep-v-100k.json"))
+        .unwrap()
+        .replace(
+            "\"base\": \"paper-table2-v.json\"",
+            &format!("\"base\": \"{}\"", data("paper-table2-v.json")),
+        )
+        .replace(
+            "\"outputs\":",
+            "\"pareto\": {\"maximize\": [\"displacement_m\"], \"minimize\": [\"rise_time_s\"]}, \"outputs\":",
+        );
+    write(dir, "s.json", &text)
+}
+
+/// SIGKILL after the third segment, then `--resume`: the file equals an uninterrupted
+/// run byte for byte; before it, nothing has the output's name, and a run without
+/// `--resume` or `--force` says what it found. The same with SIGINT.
+#[test]
+fn a_killed_sweep_resumes_to_the_same_bytes() {
+    let dir = scratch("resume");
+    let spec = spec(&dir);
+    for ext in ["csv", "parquet"] {
+        let whole = dir.join(format!("whole.{ext}"));
+        ok(&[
+            "sweep",
+            "--spec",
+            &spec,
+            "--out",
+            whole.to_str().unwrap(),
+            "--threads",
+            "1",
+        ]);
+        for sig in ["-KILL", "-INT"] {
+            let out = dir.join(format!("cut{sig}.{ext}"));
+            let o = out.to_str().unwrap();
+            let partial = dir.join(format!(".cut{sig}.{ext}.partial"));
+            let mut child = spawn(&["sweep", "--spec", &spec, "--out", o, "--threads", "1"]);
+            wait_for(&partial.join("segment-00000002.parquet"));
+            signal(&child, sig);
+            let status = child.wait().unwrap();
+            assert!(
+                !status.success(),
+                "{sig}: the sweep finished before the signal"
+            );
+            assert!(!out.exists(), "{sig}: an interrupted sweep left {o}");
+            assert!(partial.is_dir());
+            refused(
+                &["sweep", "--spec", &spec, "--out", o],
+                "--resume continues it",
+            );
+            let said = ok(&["sweep", "--spec", &spec, "--out", o, "--resume"]);
+            assert!(said.contains("resumed from the interrupted run"), "{said}");
+            assert_eq!(
+                std::fs::read(&whole).unwrap(),
+                std::fs::read(&out).unwrap(),
+                "{ext} {sig}: the resumed file differs from an uninterrupted run"
+            );
+            assert!(!partial.exists(), "the segments are removed");
+        }
+        // Leftovers: none but the files.
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let name = e.unwrap().file_name().to_string_lossy().into_owned();
+            assert!(!name.contains(".tmp"), "temporary file left: {name}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The streamed file equals the table of the in-memory run (Python's), with the same
+/// Pareto flags: checked on the CSV, whose rows print every double exactly.
+#[test]
+fn the_streamed_file_is_the_in_memory_table() {
+    let dir = scratch("memory");
+    let spec_path = spec(&dir);
+    let out = dir.join("s.csv");
+    ok(&[
+        "sweep",
+        "--spec",
+        &spec_path,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let (spec, base) = etact_explore::Spec::from_file(Path::new(&spec_path)).unwrap();
+    let plan = etact_explore::Plan::new(&spec, &base, etact_explore::Purpose::Sweep, None).unwrap();
+    let r = plan.run(None, None).unwrap();
+    let mut want = Vec::new();
+    r.table.write_csv(&mut want, None).unwrap();
+    assert_eq!(want, std::fs::read(&out).unwrap());
+    let flags = r.table.flags("pareto").unwrap();
+    assert!(
+        flags.iter().filter(|&&f| f).count() >= 2,
+        "a front of several designs"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Files are kept without --force (sweep, merge), a merge into one of its parts is
+/// refused, and a second sweep into a file another one is writing is refused.
+#[test]
+fn nothing_is_overwritten_without_force() {
+    let dir = scratch("force");
+    let small = write(
+        &dir,
+        "small.json",
+        &format!(
+            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"values": [3, 4, 5]}}}}, "outputs": ["displacement_m"]}}"#,
+            data("paper-table2-v.json")
+        ),
+    );
+    let out = dir.join("o.csv");
+    let o = out.to_str().unwrap();
+    ok(&["sweep", "--spec", &small, "--out", o]);
+    let before = std::fs::read(&out).unwrap();
+    refused(
+        &["sweep", "--spec", &small, "--out", o],
+        "exists: --force overwrites it",
+    );
+    assert_eq!(before, std::fs::read(&out).unwrap());
+    ok(&["sweep", "--spec", &small, "--out", o, "--force"]);
+    let parts: Vec<String> = (1..=2)
+        .map(|k| {
+            let p = dir.join(format!("p{k}.csv"));
+            ok(&[
+                "sweep",
+                "--spec",
+                &small,
+                "--out",
+                p.to_str().unwrap(),
+                "--shard",
+                &format!("{k}/2"),
+            ]);
+            p.to_str().unwrap().to_string()
+        })
+        .collect();
+    refused(
+        &[
+            "sweep", "merge", &parts[0], &parts[1], "--out", &parts[0], "--force",
+        ],
+        "is one of the parts",
+    );
+    let merged = dir.join("m.csv");
+    let m = merged.to_str().unwrap();
+    ok(&["sweep", "merge", &parts[0], &parts[1], "--out", m]);
+    refused(
+        &["sweep", "merge", &parts[0], &parts[1], "--out", m],
+        "--force overwrites it",
+    );
+    ok(&[
+        "sweep", "merge", &parts[0], &parts[1], "--out", m, "--force",
+    ]);
+    assert_eq!(std::fs::read(&merged).unwrap(), before, "merged = one run");
+    // Two sweeps into one file: the second is refused while the first runs.
+    let big = spec(&dir);
+    let target = dir.join("two.csv");
+    let t = target.to_str().unwrap();
+    let mut first = spawn(&["sweep", "--spec", &big, "--out", t, "--threads", "1"]);
+    wait_for(&dir.join(".two.csv.partial").join("lock"));
+    refused(
+        &["sweep", "--spec", &big, "--out", t, "--resume"],
+        "another sweep",
+    );
+    signal(&first, "-KILL");
+    let _ = first.wait();
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A part truncated, with flipped bytes, or edited (a NaN written into a value) is
+/// refused by merge, naming it.
+#[test]
+fn damaged_parts_are_refused_by_name() {
+    let dir = scratch("damaged");
+    let spec = write(
+        &dir,
+        "s.json",
+        &format!(
+            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"range": [2, 6], "steps": 40}}}},
+                "outputs": ["displacement_m", "rise_time_s"], "filter": true,
+                "constraints": ["displacement_m >= 1e-6"]}}"#,
+            data("paper-table2-v.json")
+        ),
+    );
+    for ext in ["csv", "parquet"] {
+        let parts: Vec<PathBuf> = (1..=2)
+            .map(|k| {
+                let p = dir.join(format!("p{k}.{ext}"));
+                ok(&[
+                    "sweep",
+                    "--spec",
+                    &spec,
+                    "--out",
+                    p.to_str().unwrap(),
+                    "--shard",
+                    &format!("{k}/2"),
+                    "--force",
+                ]);
+                p
+            })
+            .collect();
+        let bytes = std::fs::read(&parts[1]).unwrap();
+        let damaged = dir.join(format!("damaged.{ext}"));
+        let d = damaged.to_str().unwrap();
+        let merge = |needle: &str| {
+            let out = dir.join(format!("m.{ext}"));
+            refused(
+                &[
+                    "sweep",
+                    "merge",
+                    parts[0].to_str().unwrap(),
+                    d,
+                    "--out",
+                    out.to_str().unwrap(),
+                    "--force",
+                ],
+                needle,
+            );
+            refused(
+                &[
+                    "sweep",
+                    "merge",
+                    parts[0].to_str().unwrap(),
+                    d,
+                    "--out",
+                    out.to_str().unwrap(),
+                    "--force",
+                ],
+                d,
+            );
+        };
+        if ext == "csv" {
+            // The last row cut off (a whole row: the file still parses).
+            let text = String::from_utf8(bytes.clone()).unwrap();
+            let mut lines: Vec<&str> = text.lines().collect();
+            lines.pop();
+            std::fs::write(&damaged, lines.join("\n") + "\n").unwrap();
+            merge("the part recorded");
+            // A value replaced by NaN.
+            let edited = text.replacen(",true,", ",true,", 1);
+            let row = edited.lines().nth(3).unwrap().to_string();
+            let f: Vec<&str> = row.split(',').collect();
+            let mut g = f.clone();
+            g[2] = "NaN";
+            std::fs::write(&damaged, edited.replace(&row, &g.join(","))).unwrap();
+            merge("checksum");
+        } else {
+            // 40 bytes flipped in the middle.
+            let mut b = bytes.clone();
+            let mid = b.len() / 2;
+            for x in &mut b[mid..mid + 40] {
+                *x ^= 0xa5;
+            }
+            std::fs::write(&damaged, &b).unwrap();
+            let out = dir.join("m.parquet");
+            let res = etact(&[
+                "sweep",
+                "merge",
+                parts[0].to_str().unwrap(),
+                d,
+                "--out",
+                out.to_str().unwrap(),
+                "--force",
+            ]);
+            let msg = String::from_utf8_lossy(&res.stderr);
+            assert_eq!(res.status.code(), Some(2), "{msg}");
+            assert!(msg.contains(d), "{msg}");
+            // The footer cut off.
+            std::fs::write(&damaged, &bytes[..bytes.len() - 100]).unwrap();
+            merge("not a readable Parquet file");
+        }
+        // A missing part.
+        let out = dir.join(format!("m.{ext}"));
+        refused(
+            &[
+                "sweep",
+                "merge",
+                parts[0].to_str().unwrap(),
+                "nothere.csv",
+                "--out",
+                out.to_str().unwrap(),
+                "--force",
+            ],
+            "nothere.csv: no such part",
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The estimate is always printed (stderr not a terminal here); a grid of 10¹² designs
+/// is refused in well under a second, without allocating, unless --yes.
+#[test]
+fn a_long_sweep_asks_first() {
+    let dir = scratch("ask");
+    let spec = write(
+        &dir,
+        "s.json",
+        &format!(
+            r#"{{"base": "{}", "vary": {{
+                "geometry.half_span": {{"range": [100e-6, 400e-6], "steps": 1000}},
+                "geometry.beam_width": {{"range": [1.5e-6, 4e-6], "steps": 1000}},
+                "geometry.shuttle_width": {{"range": [30e-6, 90e-6], "steps": 1000}},
+                "drive.voltage": {{"range": [2, 8], "steps": 1000}}}},
+                "outputs": ["displacement_m"]}}"#,
+            data("paper-table2-v.json")
+        ),
+    );
+    let out = dir.join("o.csv");
+    let t0 = Instant::now();
+    let res = etact(&["sweep", "--spec", &spec, "--out", out.to_str().unwrap()]);
+    let msg = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{msg}");
+    assert!(msg.contains("estimate: 1000000000000 designs"), "{msg}");
+    assert!(msg.contains("--yes runs it anyway"), "{msg}");
+    assert!(t0.elapsed() < Duration::from_secs(5), "{:?}", t0.elapsed());
+    assert!(!out.exists());
+    let small = write(
+        &dir,
+        "small.json",
+        &format!(
+            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"values": [3, 4]}}}}, "outputs": ["displacement_m"]}}"#,
+            data("paper-table2-v.json")
+        ),
+    );
+    let res = etact(&["sweep", "--spec", &small, "--out", out.to_str().unwrap()]);
+    assert!(res.status.success());
+    assert!(String::from_utf8_lossy(&res.stderr).contains("etact: estimate: 2 designs"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -219,7 +219,7 @@ impl PyDesign {
     #[staticmethod]
     #[pyo3(signature = (path, /))]
     fn from_file(path: PathBuf) -> PyResult<Self> {
-        let text = std::fs::read_to_string(&path).map_err(|e| {
+        let text = etact::actuator::read_input(&path).map_err(|e| {
             PyValueError::new_err(format!(
                 "cannot read parameter file {}: {e}",
                 path.display()

@@ -25,6 +25,16 @@ pub enum ValidationError {
         /// The path given.
         path: PathBuf,
     },
+    /// The output directory cannot be created or written (a parent that is a file, no
+    /// permission).
+    #[error("output directory {}: {source}", path.display())]
+    OutDirUnusable {
+        /// The path given.
+        path: PathBuf,
+        /// The cause.
+        #[source]
+        source: std::io::Error,
+    },
     /// A file-system operation failed.
     #[error("{action} {}: {source}", path.display())]
     Io {

@@ -262,7 +262,9 @@ impl ValidationError {
     pub fn is_usage(&self) -> bool {
         matches!(
             self,
-            ValidationError::OutDirNotEmpty { .. } | ValidationError::NotADirectory { .. }
+            ValidationError::OutDirNotEmpty { .. }
+                | ValidationError::NotADirectory { .. }
+                | ValidationError::OutDirUnusable { .. }
         )
     }
 }

@@ -71,7 +71,16 @@ pub fn run_with_progress(
     section("design space: Pareto fronts", progress);
     crate::pareto::build(res, &mut out, &mut body)?;
     progress.step();
-    let study_files = study::build(options.study, &options.out_dir, &mut body, progress)?;
+    let staging = out.staging().to_path_buf();
+    let study_files = study::build(options.study, &staging, &mut body, progress)?;
+    // Where the study's files land.
+    let study_files: Vec<_> = study_files
+        .into_iter()
+        .map(|f| match f.strip_prefix(&staging) {
+            Ok(rel) => options.out_dir.join(rel),
+            Err(_) => f,
+        })
+        .collect();
     differences(&mut body);
     let elapsed = start.elapsed();
     let mut doc = Document {
@@ -88,6 +97,7 @@ pub fn run_with_progress(
     doc.blocks.extend(body.blocks);
     out.write("report.md", doc.markdown().as_bytes())?;
     out.write("index.html", doc.html().as_bytes())?;
+    out.commit()?;
     let mut files = out.written().to_vec();
     files.extend(study_files);
     Ok(ReportOutcome {

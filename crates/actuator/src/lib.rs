@@ -76,3 +76,32 @@ pub use tools::{
     bisect_max_frequency, crossing_time, cycle_times, max_frequency, periodic_row,
     rise_time_from_samples, run_with_mechanics, scan_max_frequency, undersampling_warning,
 };
+
+/// The most bytes an input file (a parameter file, a sweep spec) may hold: 64 MiB, far
+/// above any real one, so that a wrong path (a device, a data file) fails at once.
+pub const MAX_INPUT_BYTES: u64 = 64 << 20;
+
+/// Reads a text input file of at most [`MAX_INPUT_BYTES`]: larger ones (and endless
+/// ones such as `/dev/zero`) are an error of kind `InvalidData` after reading only that
+/// much.
+pub fn read_input(path: &std::path::Path) -> std::io::Result<String> {
+    use std::io::Read;
+    let f = std::fs::File::open(path)?;
+    let mut bytes = Vec::new();
+    f.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "larger than {} MiB, the most an input file may hold: not a parameter or spec file",
+                MAX_INPUT_BYTES >> 20
+            ),
+        ));
+    }
+    String::from_utf8(bytes).map_err(|_| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "not UTF-8 text: not a parameter or spec file",
+        )
+    })
+}

@@ -68,7 +68,7 @@ impl InputArgs {
     /// The validated design.
     pub fn design(&self) -> Result<Design, Failure> {
         let text = match &self.params {
-            Some(path) => std::fs::read_to_string(path).map_err(|e| {
+            Some(path) => etact::actuator::read_input(path).map_err(|e| {
                 Failure::input(format!(
                     "cannot read parameter file {}: {e}",
                     path.display()

@@ -4,8 +4,7 @@ use std::io::{self, Write};
 
 use etact::actuator::Shown;
 use etact::{
-    CycleTable, Design, DesignSummary, MaxFrequency, Profile, ResidualMeasure, SolverStats,
-    Trajectory, TrajectoryRow,
+    CycleTable, Design, DesignSummary, MaxFrequency, Profile, ResidualMeasure, TrajectoryRow,
 };
 use serde::Serialize;
 
@@ -409,18 +408,109 @@ pub struct ProfileOutput<'a> {
     pub temperature_k: Vec<f64>,
 }
 
-/// A trajectory with the integrator's work and the warnings, as `simulate --format
-/// json` prints it.
-#[derive(Serialize)]
-pub struct SimulateOutput<'a> {
-    /// The columns.
-    #[serde(flatten)]
-    pub table: &'a Trajectory,
-    /// CVODE's counters (finite volumes).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub solver_stats: Option<SolverStats>,
-    /// Warnings.
-    pub warnings: &'a [String],
+/// The columns of `simulate --format json`, spooled to temporary files (one a column) as
+/// the rows come, and joined at the end into the document the whole table would give:
+/// one JSON object, keys in sorted order, each column an array — without holding the
+/// trajectory.
+pub struct ColumnSpool {
+    dir: std::path::PathBuf,
+    names: Vec<String>,
+    files: Vec<io::BufWriter<std::fs::File>>,
+    lengths: Vec<usize>,
+}
+
+impl ColumnSpool {
+    /// A spool of the columns `names`.
+    pub fn new<'a>(names: impl Iterator<Item = &'a str>) -> io::Result<Self> {
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.subsec_nanos());
+        let dir =
+            std::env::temp_dir().join(format!("etact-simulate-{}-{nanos}", std::process::id()));
+        std::fs::create_dir_all(&dir)?;
+        let names: Vec<String> = names.map(str::to_string).collect();
+        let files = (0..names.len())
+            .map(|i| std::fs::File::create(dir.join(format!("{i}.json"))).map(io::BufWriter::new))
+            .collect::<io::Result<_>>()?;
+        Ok(Self {
+            lengths: vec![0; names.len()],
+            dir,
+            names,
+            files,
+        })
+    }
+
+    /// Appends one row's values to the columns.
+    pub fn push(&mut self, row: &impl Serialize) -> io::Result<()> {
+        let serde_json::Value::Object(m) = serde_json::to_value(row).map_err(io::Error::other)?
+        else {
+            return Err(io::Error::other("a row serialises as an object"));
+        };
+        for ((name, f), n) in self
+            .names
+            .iter()
+            .zip(&mut self.files)
+            .zip(&mut self.lengths)
+        {
+            if let Some(v) = m.get(name) {
+                if *n > 0 {
+                    f.write_all(b",")?;
+                }
+                serde_json::to_writer(&mut *f, v).map_err(io::Error::other)?;
+                *n += 1;
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes the document: the columns and `extra` entries, keys sorted, on one line.
+    pub fn finish(
+        mut self,
+        out: &mut impl Write,
+        extra: Vec<(String, serde_json::Value)>,
+    ) -> io::Result<()> {
+        enum Entry {
+            Column(usize),
+            Value(serde_json::Value),
+        }
+        let mut entries: Vec<(String, Entry)> = self
+            .names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (n.clone(), Entry::Column(i)))
+            .chain(extra.into_iter().map(|(k, v)| (k, Entry::Value(v))))
+            .collect();
+        entries.sort_by(|a, b| a.0.cmp(&b.0));
+        for f in &mut self.files {
+            f.flush()?;
+        }
+        out.write_all(b"{")?;
+        for (k, (name, e)) in entries.iter().enumerate() {
+            if k > 0 {
+                out.write_all(b",")?;
+            }
+            serde_json::to_writer(&mut *out, name).map_err(io::Error::other)?;
+            out.write_all(b":")?;
+            match e {
+                Entry::Column(i) => {
+                    out.write_all(b"[")?;
+                    let mut f = std::fs::File::open(self.dir.join(format!("{i}.json")))?;
+                    io::copy(&mut f, out)?;
+                    out.write_all(b"]")?;
+                }
+                Entry::Value(v) => {
+                    serde_json::to_writer(&mut *out, v).map_err(io::Error::other)?;
+                }
+            }
+        }
+        out.write_all(b"}\n")
+    }
+}
+
+impl Drop for ColumnSpool {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
 }
 
 /// The profile as JSON: time, positions, rises and temperatures.

@@ -215,7 +215,7 @@ impl Plan {
                 } else {
                     p.clone()
                 };
-                std::fs::read_to_string(&path).map_err(|e| {
+                etact::actuator::read_input(&path).map_err(|e| {
                     ExploreError::spec(format!("cannot read base design {}: {e}", path.display()))
                 })?
             }
@@ -509,6 +509,9 @@ pub const LINEAR_CURRENT_NOTE: &str = "in the linear model the current scales th
 /// What the docs and the commands say about voltage in the linear model.
 pub const LINEAR_VOLTAGE_NOTE: &str = "in the linear model the voltage scales the whole thermal response (rises ∝ U²), so the maximum operating frequency, the rise time and the time constants do not depend on drive.voltage: varying it moves only the stroke, the force and the temperatures";
 
+/// Most points of one key's range in a grid.
+pub const MAX_STEPS: usize = 10_000_000;
+
 /// Most whole numbers a count range takes without `steps`.
 const MAX_WHOLE_VALUES: u64 = 100_000;
 
@@ -533,6 +536,13 @@ fn variable(
         ));
     }
     let count = setter.is_some_and(Setter::is_count);
+    if let Some(steps) = d.steps {
+        if steps > MAX_STEPS {
+            return Err(err(format!(
+                "steps = {steps}: at most {MAX_STEPS} points a key (each is held in memory); for more designs sample the ranges (\"sampling\": {{\"method\": \"sobol\", \"n\": N}})"
+            )));
+        }
+    }
     if let Some(values) = &d.values {
         if values.is_empty() {
             return Err(err("empty `values`".into()));
@@ -801,7 +811,7 @@ fn parse_constraint(
         }
         ConstraintSpec::Text(t) => {
             let t = t.replace('≥', ">=").replace('≤', "<=");
-            let (name, op, rhs) = if let Some((a, b)) = t.split_once(">=") {
+            let (mut name, mut op, mut rhs) = if let Some((a, b)) = t.split_once(">=") {
                 (a, ">=", b)
             } else if let Some((a, b)) = t.split_once("<=") {
                 (a, "<=", b)
@@ -810,6 +820,11 @@ fn parse_constraint(
                     "constraint `{t}`: write `OUTPUT >= NUMBER` or `OUTPUT <= NUMBER`"
                 )));
             };
+            // `NUMBER <= OUTPUT` reads as `OUTPUT >= NUMBER`.
+            if name.trim().parse::<f64>().is_ok() && rhs.trim().parse::<f64>().is_err() {
+                std::mem::swap(&mut name, &mut rhs);
+                op = if op == ">=" { "<=" } else { ">=" };
+            }
             let bound: f64 = rhs.trim().parse().map_err(|_| {
                 ExploreError::spec(format!(
                     "constraint `{t}`: `{}` is not a number",

@@ -184,24 +184,31 @@ impl<'de> Deserialize<'de> for Sampling {
             #[serde(default)]
             seed: Option<u64>,
         }
-        #[derive(Deserialize)]
-        #[serde(untagged)]
-        enum Either {
-            Name(Method),
-            Full(Full),
+        // Told apart by hand, so that the error says what is wrong (an untagged enum's
+        // says only that no variant matched).
+        use serde::de::Error as _;
+        let v = Value::deserialize(d)?;
+        match v {
+            Value::String(_) => {
+                let method = Method::deserialize(v).map_err(D::Error::custom)?;
+                Ok(Sampling {
+                    method,
+                    n: None,
+                    seed: None,
+                })
+            }
+            Value::Object(_) => {
+                let f = Full::deserialize(v).map_err(D::Error::custom)?;
+                Ok(Sampling {
+                    method: f.method,
+                    n: f.n,
+                    seed: f.seed,
+                })
+            }
+            other => Err(D::Error::custom(format!(
+                "expected a method name (\"grid\", \"lhs\", \"sobol\") or an object {{\"method\": …, \"n\": N, \"seed\": S}}, not {other}"
+            ))),
         }
-        Ok(match Either::deserialize(d)? {
-            Either::Name(method) => Sampling {
-                method,
-                n: None,
-                seed: None,
-            },
-            Either::Full(f) => Sampling {
-                method: f.method,
-                n: f.n,
-                seed: f.seed,
-            },
-        })
     }
 }
 
@@ -363,7 +370,10 @@ impl Spec {
 
     /// Reads a spec file; a relative `base` path is then looked up beside it first.
     pub fn from_file(path: &Path) -> Result<(Self, PathBuf), ExploreError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ExploreError::io(path, e))?;
+        // An unreadable spec is the caller's to fix: an input error.
+        let text = etact::actuator::read_input(path).map_err(|e| {
+            ExploreError::spec(format!("cannot read spec file {}: {e}", path.display()))
+        })?;
         let spec = Self::from_json_str(&text)?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Ok((spec, dir))

@@ -444,6 +444,11 @@ impl ParquetSink {
         let props = Arc::new(
             WriterProperties::builder()
                 .set_key_value_metadata(Some(kv))
+                // No min/max statistics: the footer, which lists every row group and
+                // is held until the file closes, then stays small (the warnings'
+                // texts would otherwise sit in it twice per group).
+                .set_statistics_enabled(parquet::file::properties::EnabledStatistics::None)
+                .set_offset_index_disabled(true)
                 .build(),
         );
         let file = File::create(path).map_err(|e| ExploreError::io(path, e))?;

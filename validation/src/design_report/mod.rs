@@ -179,6 +179,7 @@ pub fn design_report_with_progress(
     let doc = assemble(&cx, page.doc, &warnings, elapsed);
     page.out.write("report.md", doc.markdown().as_bytes())?;
     page.out.write("index.html", doc.html().as_bytes())?;
+    page.out.commit()?;
     Ok(DesignReportOutcome {
         out_dir: options.out_dir.clone(),
         files: page.out.written().to_vec(),

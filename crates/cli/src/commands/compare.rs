@@ -75,7 +75,7 @@ struct Comparison {
 /// Runs the command.
 pub fn run(a: &CompareArgs, out: &mut impl Write) -> Result<(), Failure> {
     let text = match &a.params {
-        Some(path) => std::fs::read_to_string(path).map_err(|e| {
+        Some(path) => etact::actuator::read_input(path).map_err(|e| {
             Failure::input(format!(
                 "cannot read parameter file {}: {e}",
                 path.display()

@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use clap::Args;
-use etact::{Trajectory, TrajectoryRow, run_with_mechanics, uniform_times};
+use etact::{TrajectoryRow, run_with_mechanics, uniform_times};
 
 use crate::args::{
     Format, FormatArgs, InputArgs, MAX_POINTS, MechanicsArgs, SolverArgs, non_negative,
@@ -35,8 +35,9 @@ pub struct SimulateArgs {
     samples: u64,
 }
 
-/// Runs the command. CSV and JSON Lines rows are written as they are computed; JSON and
-/// text are written at the end.
+/// Runs the command. CSV, JSON Lines and text rows are written as they are computed (and
+/// flushed on SIGINT); JSON's columns are spooled to files as the rows come and joined at
+/// the end, so no command holds the trajectory.
 pub fn run(a: &SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
     let format = a.format.resolve(
         "simulate",
@@ -75,10 +76,16 @@ pub fn run(a: &SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
     let bar = progress::bar(times.len(), "simulate");
     let ambient = design.params.environment.ambient_temperature;
     let mut peak = 0.0f64;
-    let mut table = Trajectory::default();
-    if format == Format::Csv {
-        writeln!(out, "{}", TrajectoryRow::CSV_HEADER)?;
-    }
+    let mut rows = 0usize;
+    // JSON: each column spooled to a file of its own as the rows come, then joined.
+    let mut spool = if format == Format::Json {
+        Some(output::ColumnSpool::new(
+            TrajectoryRow::CSV_HEADER.split(','),
+        )?)
+    } else {
+        None
+    };
+    let _interrupt = crate::interrupt::Guard::install();
     let stats = run_with_mechanics(
         model.as_ref(),
         mechanics.as_ref(),
@@ -87,20 +94,41 @@ pub fn run(a: &SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
         &mut |s, r| {
             let row = TrajectoryRow::new(&s.sample, &r, ambient);
             peak = peak.max(row.temperatures.max_rise_k);
+            // The header with the first row: a drive refused before it prints nothing.
+            if rows == 0 && format == Format::Csv {
+                writeln!(out, "{}", TrajectoryRow::CSV_HEADER)?;
+            }
             match format {
                 Format::Csv => row.write_csv(&mut *out)?,
                 Format::Jsonl => output::json_line(out, &row)?,
-                Format::Text => output::trajectory_text(out, &row, table.is_empty())?,
+                Format::Text => output::trajectory_text(out, &row, rows == 0)?,
                 Format::Json => {}
             }
-            if matches!(format, Format::Json | Format::Text) {
-                table.push(&row);
+            if let Some(sp) = spool.as_mut() {
+                sp.push(&row)?;
             }
+            rows += 1;
             bar.inc(1);
+            if crate::interrupt::requested() {
+                out.flush()?;
+                return Err(etact::actuator::ModelError::input(format!(
+                    "interrupted after {rows} of {} rows: those are written",
+                    times.len()
+                )));
+            }
             Ok(())
         },
-    )?;
+    );
     bar.finish_and_clear();
+    let stats = match stats {
+        Err(e) if crate::interrupt::requested() => {
+            return Err(Failure {
+                code: 130,
+                ..Failure::input(e)
+            });
+        }
+        r => r?,
+    };
     let mut warnings = etact::actuator::validity_warnings(&design, peak);
     if settings.constant_properties {
         warnings.extend(etact::constant_properties_warning(&design));
@@ -111,13 +139,18 @@ pub fn run(a: &SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
         &times,
     ));
     super::warn(&warnings);
-    if format == Format::Json {
-        let v = output::SimulateOutput {
-            table: &table,
-            solver_stats: stats,
-            warnings: &warnings,
-        };
-        output::json_line(out, &v)?;
+    if let Some(sp) = spool {
+        let mut extra = vec![(
+            "warnings".to_string(),
+            serde_json::to_value(&warnings).map_err(std::io::Error::other)?,
+        )];
+        if let Some(st) = stats {
+            extra.push((
+                "solver_stats".to_string(),
+                serde_json::to_value(st).map_err(std::io::Error::other)?,
+            ));
+        }
+        sp.finish(out, extra)?;
     }
     Ok(())
 }

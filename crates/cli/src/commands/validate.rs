@@ -73,8 +73,10 @@ pub fn run(a: &ValidateArgs, out: &mut impl Write) -> Result<(), Failure> {
     }
     let mut bar = Bar(progress::bar(1, "validate"));
     let outcome = etact_validation::run_with_progress(&options, &mut bar).map_err(|e| {
-        if e.is_usage() {
+        if matches!(e, etact_validation::ValidationError::OutDirNotEmpty { .. }) {
             Failure::input(format!("{e} (--force overwrites)"))
+        } else if e.is_usage() {
+            Failure::input(e)
         } else {
             Failure::failed(e)
         }

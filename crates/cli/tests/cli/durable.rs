@@ -403,3 +403,131 @@ fn a_long_sweep_asks_first() {
     assert!(String::from_utf8_lossy(&res.stderr).contains("etact: estimate: 2 designs"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `validate --force` killed while it computes leaves the report it would replace as it
+/// was (the new files are staged beside it); a path under a file and a file are exit 2,
+/// the latter without the misleading "--force overwrites".
+#[test]
+fn an_interrupted_report_leaves_the_old_one() {
+    let dir = scratch("report");
+    let out = dir.join("rep");
+    let o = out.to_str().unwrap();
+    ok(&["validate", "--quick", "--no-study", "--out", o]);
+    let page = std::fs::read(out.join("index.html")).unwrap();
+    let listing = |d: &Path| {
+        let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| {
+                let p = e.unwrap().path();
+                (
+                    p.file_name().unwrap().to_string_lossy().into_owned(),
+                    std::fs::read(&p).unwrap(),
+                )
+            })
+            .collect();
+        v.sort();
+        v
+    };
+    let before = listing(&out);
+    let mut child = spawn(&["validate", "--quick", "--no-study", "--out", o, "--force"]);
+    // Until it has staged a figure.
+    let t0 = Instant::now();
+    loop {
+        let staged = std::fs::read_dir(&dir).unwrap().flatten().any(|e| {
+            let n = e.file_name().to_string_lossy().into_owned();
+            n.starts_with(".rep.partial-")
+                && std::fs::read_dir(e.path()).is_ok_and(|mut d| d.next().is_some())
+        });
+        if staged {
+            break;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(60), "nothing staged");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    signal(&child, "-KILL");
+    let _ = child.wait();
+    assert_eq!(listing(&out), before, "the old report was touched");
+    assert_eq!(std::fs::read(out.join("index.html")).unwrap(), page);
+    // The next run replaces it, and clears the dead run's staging.
+    ok(&["validate", "--quick", "--no-study", "--out", o, "--force"]);
+    let left: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("partial"))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+    let file = dir.join("afile");
+    std::fs::write(&file, "x").unwrap();
+    let f = file.to_str().unwrap();
+    refused(&["report", "--out", &format!("{f}/sub")], "Not a directory");
+    let res = etact(&["validate", "--out", f]);
+    assert_eq!(res.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&res.stderr);
+    assert!(
+        msg.contains("not a directory") && !msg.contains("--force"),
+        "{msg}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `simulate` refuses a drive before its first line (no CSV header alone), its JSON is
+/// the document of the whole table (columns, warnings) without holding it, and SIGINT
+/// flushes the rows written so far (exit 130).
+#[test]
+fn simulate_streams_and_flushes() {
+    let res = etact(&[
+        "simulate",
+        "--set",
+        r#"drive.waveform={"type":"pulse_train","amplitude":5,"period":2e-3,"duty":0.5,"cycles":100000000}"#,
+    ]);
+    assert_eq!(
+        res.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    assert!(
+        res.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&res.stdout)
+    );
+    let j = super::common::json(&etact(&["simulate", "--samples", "7", "--format", "json"]));
+    let csv = String::from_utf8(etact(&["simulate", "--samples", "7"]).stdout).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for (k, name) in header.iter().enumerate() {
+        let col = j[*name].as_array().unwrap_or_else(|| panic!("{name}"));
+        assert_eq!(col.len(), 7, "{name}");
+        // The same numbers as the CSV, row by row.
+        for (i, line) in csv.lines().skip(1).enumerate() {
+            let field = line.split(',').nth(k).unwrap();
+            if let (Some(a), Ok(b)) = (col[i].as_f64(), field.parse::<f64>()) {
+                assert_eq!(a, b, "{name} row {i}");
+            }
+        }
+    }
+    assert!(j["warnings"].is_array());
+    // SIGINT in a long FV run: the rows so far are on stdout, whole.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_etact"))
+        .args(["simulate", "--solver", "fv", "--samples", "2000000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    signal(&child, "-INT");
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines.len() > 100, "{} lines", lines.len());
+    assert!(text.ends_with('\n'), "a row cut in the middle");
+    let fields = lines[0].split(',').count();
+    assert!(lines.iter().all(|l| l.split(',').count() == fields));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("interrupted after"));
+}

@@ -110,6 +110,46 @@ impl Plan {
         }
     }
 
+    /// The most evaluations [`Plan::optimize`] can make (every combination of discrete
+    /// values × the global points and each local search's iterations, d + 1 a simplex),
+    /// and the wall-clock time of one on one thread \[s\], measured on the centre of the
+    /// box (up to 4 evaluations, or 2 s).
+    pub fn optimize_estimate(&self) -> (f64, f64) {
+        let opt = self.optimizer;
+        let mut combinations = 1.0f64;
+        let mut d = 0usize;
+        let centre: Vec<VarValue> = self
+            .vars
+            .iter()
+            .map(|v| match &v.domain {
+                VarDomain::Discrete(l) => {
+                    combinations *= l.len() as f64;
+                    l[0].clone()
+                }
+                VarDomain::Continuous { .. } => {
+                    d += 1;
+                    v.at(0.5)
+                }
+            })
+            .collect();
+        let per_combination = opt.global.max(1) as f64
+            + if d > 0 {
+                opt.starts.max(1) as f64 * (opt.iterations as f64 + d as f64 + 1.0) * 2.0
+            } else {
+                0.0
+            };
+        let t0 = std::time::Instant::now();
+        let mut n = 0u32;
+        while n < 4 && (n == 0 || t0.elapsed().as_secs_f64() < 2.0) {
+            let _ = self.evaluate_with(&centre, &self.settings);
+            n += 1;
+        }
+        (
+            combinations * per_combination,
+            t0.elapsed().as_secs_f64() / f64::from(n),
+        )
+    }
+
     /// Maximises or minimises the spec's objective under its constraints (see the
     /// module's documentation), then re-evaluates the best design with the finite
     /// volumes.

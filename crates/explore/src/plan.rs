@@ -353,6 +353,13 @@ impl Plan {
             outputs.push(("warnings".to_string(), Output::SteadyWarnings));
         }
         let settings = settings(spec, solver, &outputs)?;
+        let optimizer = spec.optimizer.unwrap_or_default();
+        if optimizer.global > MAX_GLOBAL {
+            return Err(ExploreError::spec(format!(
+                "optimizer.global = {}: at most {MAX_GLOBAL} points (each is held with its score); a finer search is a sweep",
+                optimizer.global
+            )));
+        }
         let mut plan = Self {
             base,
             base_tree,
@@ -366,7 +373,7 @@ impl Plan {
             filter: spec.filter,
             melting_check: !spec.allow_melting,
             settings,
-            optimizer: spec.optimizer.unwrap_or_default(),
+            optimizer,
             hash: String::new(),
         };
         plan.hash = plan.compute_hash(spec);
@@ -508,6 +515,9 @@ pub const LINEAR_CURRENT_NOTE: &str = "in the linear model the current scales th
 
 /// What the docs and the commands say about voltage in the linear model.
 pub const LINEAR_VOLTAGE_NOTE: &str = "in the linear model the voltage scales the whole thermal response (rises ∝ U²), so the maximum operating frequency, the rise time and the time constants do not depend on drive.voltage: varying it moves only the stroke, the force and the temperatures";
+
+/// Most points of the optimiser's global stage.
+pub const MAX_GLOBAL: usize = 1_000_000;
 
 /// Most points of one key's range in a grid.
 pub const MAX_STEPS: usize = 10_000_000;

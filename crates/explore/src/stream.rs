@@ -191,7 +191,8 @@ fn read_segment_record(p: &Path) -> Result<SegmentRecord, ExploreError> {
         .map_err(|e| ExploreError::Merge(format!("{}: bad segment record: {e}", p.display())))
 }
 
-/// The checksum of a table's rows after `start`, as their canonical CSV lines.
+/// `sum` continued over a table's rows, as their canonical CSV lines (on the segment
+/// writer's thread, beside the pool's evaluation of the next segment).
 fn checksum_rows(t: &Table, mut sum: Fnv64) -> Fnv64 {
     let mut line = String::new();
     for r in 0..t.rows() {
@@ -342,12 +343,35 @@ impl Plan {
         // own while the next is evaluated (at most one waiting).
         let mut compute = Duration::ZERO;
         let mut checksum = records.last().map_or_else(Fnv64::default, |r| r.checksum);
-        let (tx, rx) = std::sync::mpsc::sync_channel::<(usize, Table, SegmentRecord)>(1);
+        let (tx, rx) =
+            std::sync::mpsc::sync_channel::<(usize, Vec<usize>, Vec<crate::sweep::Row>)>(1);
         let written = std::thread::scope(|scope| -> Result<Vec<SegmentRecord>, ExploreError> {
             let dir = &dir;
+            let checksum = &mut checksum;
+            // Tabulated, checked and written by a thread of their own while the pool
+            // evaluates the next segment.
             let writer = scope.spawn(move || -> Result<Vec<SegmentRecord>, ExploreError> {
                 let mut out = Vec::new();
-                for (k, table, record) in rx {
+                for (k, indices, rows) in rx {
+                    let t = self.columns_of(&indices, &rows);
+                    drop(rows);
+                    let table = if self.filter {
+                        filter_feasible(&t.table)
+                    } else {
+                        t.table
+                    };
+                    // A part's checksum of its rows (a whole sweep's file has none).
+                    if shard.is_some() {
+                        *checksum = checksum_rows(&table, *checksum);
+                    }
+                    let record = SegmentRecord {
+                        evaluated: indices.len(),
+                        errors: t.errors,
+                        feasible: t.feasible,
+                        rows: table.rows(),
+                        least: t.least.map(|(i, v, d)| (i, v.to_bits(), d)),
+                        checksum: *checksum,
+                    };
                     let json = serde_json::to_string(&record).expect("record serialises");
                     let p = segment_path(dir, k);
                     let tmp = p.with_extension("tmp");
@@ -385,23 +409,7 @@ impl Plan {
                 if let Some(p) = progress {
                     p(done.load(Ordering::Relaxed) % BATCH);
                 }
-                let t = self.columns_of(&indices, &rows);
-                drop(rows);
-                let table = if self.filter {
-                    filter_feasible(&t.table)
-                } else {
-                    t.table
-                };
-                checksum = checksum_rows(&table, checksum);
-                let record = SegmentRecord {
-                    evaluated: indices.len(),
-                    errors: t.errors,
-                    feasible: t.feasible,
-                    rows: table.rows(),
-                    least: t.least.map(|(i, v, d)| (i, v.to_bits(), d)),
-                    checksum,
-                };
-                if tx.send((k, table, record)).is_err() {
+                if tx.send((k, indices, rows)).is_err() {
                     // The writer stopped on an error: it says which.
                     break;
                 }
@@ -534,9 +542,27 @@ fn write_from_segments(
                 .write_csv_header(&mut w, comment.as_deref())
                 .map_err(io)?;
             first.write_csv_rows(&mut w).map_err(io)?;
-            for k in 1..segments {
-                let (_, t) = read_segment(&segment_path(dir, k))?;
-                flagged(t)?.write_csv_rows(&mut w).map_err(io)?;
+            // Read and rendered on all threads, a window of segments at a time (their
+            // bytes in memory), written in order.
+            let window = rayon::current_num_threads().clamp(1, 8);
+            let mut k = 1;
+            while k < segments {
+                let end = (k + window).min(segments);
+                let chunks: Vec<Vec<u8>> = (k..end)
+                    .into_par_iter()
+                    .map(|s| -> Result<Vec<u8>, ExploreError> {
+                        let (_, t) = read_segment(&segment_path(dir, s))?;
+                        let mut bytes = Vec::new();
+                        flagged(t)?
+                            .write_csv_rows(&mut bytes)
+                            .map_err(|e| ExploreError::io(tmp, e))?;
+                        Ok(bytes)
+                    })
+                    .collect::<Result<_, _>>()?;
+                for c in chunks {
+                    std::io::Write::write_all(&mut w, &c).map_err(io)?;
+                }
+                k = end;
             }
             std::io::Write::flush(&mut w).map_err(io)?;
         }
@@ -544,10 +570,19 @@ fn write_from_segments(
             let mut sink =
                 ParquetSink::create(tmp, &first.schema(), &[(META_KEY.to_string(), json)])?;
             sink.write_range(&first, 0, first.rows())?;
-            for k in 1..segments {
-                let (_, t) = read_segment(&segment_path(dir, k))?;
-                let t = flagged(t)?;
-                sink.write_range(&t, 0, t.rows())?;
+            // Read on all threads a window at a time, encoded in order.
+            let window = rayon::current_num_threads().clamp(1, 8);
+            let mut k = 1;
+            while k < segments {
+                let end = (k + window).min(segments);
+                let tables: Vec<Table> = (k..end)
+                    .into_par_iter()
+                    .map(|s| flagged(read_segment(&segment_path(dir, s))?.1))
+                    .collect::<Result<_, _>>()?;
+                for t in tables {
+                    sink.write_range(&t, 0, t.rows())?;
+                }
+                k = end;
             }
             sink.close()?;
         }

@@ -35,6 +35,9 @@ pub struct OptimizeArgs {
     solver: SolverArgs,
     #[command(flatten)]
     format: FormatArgs,
+    /// Run even when the up-front estimate is over an hour.
+    #[arg(long)]
+    yes: bool,
 }
 
 fn value_json(v: &VarValue) -> Value {
@@ -101,6 +104,21 @@ pub fn run(a: &OptimizeArgs, out: &mut impl Write) -> Result<(), Failure> {
         eprintln!("etact: note: {note}");
     }
     let threads = a.threads.map(usize::from);
+    let n_threads = threads.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    let (evaluations, per) = plan.optimize_estimate();
+    let seconds = evaluations * per / n_threads as f64;
+    let said = crate::progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15)));
+    eprintln!(
+        "etact: estimate: at most {evaluations:.0} evaluations × {per:.3e} s on {n_threads} thread{} ≈ {said}",
+        if n_threads == 1 { "" } else { "s" }
+    );
+    if seconds > 3600.0 && !a.yes {
+        return Err(Failure::input(format!(
+            "the optimisation may take about {said}: --yes runs it anyway (or lower optimizer.global, starts, iterations)"
+        )));
+    }
     let o: Optimum = etact_explore::with_threads(threads, || plan.optimize())??;
     // The least violating design failed: every design tried is invalid (a range wholly
     // outside a key's valid range). Its error names the field; no table of NaN.

@@ -531,3 +531,87 @@ fn simulate_streams_and_flushes() {
     assert!(lines.iter().all(|l| l.split(',').count() == fields));
     assert!(String::from_utf8_lossy(&out.stderr).contains("interrupted after"));
 }
+
+/// The messages of the cases a careful tester tried: each one line, exit 2, saying what
+/// is wrong.
+#[test]
+fn the_tried_cases_have_clear_messages() {
+    let dir = scratch("messages");
+    let base = data("paper-table2-v.json");
+    let out = dir.join("o.csv");
+    let o = out.to_str().unwrap();
+    refused(&["summary", "--params", "/dev/zero"], "larger than 64 MiB");
+    refused(
+        &["sweep", "--spec", "/dev/zero", "--out", o],
+        "larger than 64 MiB",
+    );
+    let spec = |body: &str| write(&dir, "s.json", &format!(r#"{{"base": "{base}", {body}}}"#));
+    let one = r#""vary": {"drive.voltage": {"range": [1, 2]}}, "outputs": ["displacement_m"]"#;
+    for (sampling, needle) in [
+        (r#""sampling": "halton""#, "unknown variant `halton`"),
+        (
+            r#""sampling": {"method": "sobol", "count": 3}"#,
+            "unknown field `count`",
+        ),
+        (r#""sampling": 7"#, "expected a method name"),
+    ] {
+        let s = spec(&format!("{one}, {sampling}"));
+        refused(&["sweep", "--spec", &s, "--out", o], needle);
+    }
+    let s = spec(
+        r#""vary": {"drive.voltage": {"range": [1, 2], "steps": 4294967296},
+            "geometry.half_span": {"range": [1e-4, 2e-4], "steps": 4294967296}},
+            "outputs": ["displacement_m"]"#,
+    );
+    refused(
+        &["sweep", "--spec", &s, "--out", o],
+        "at most 10000000 points a key",
+    );
+    // `NUMBER <= OUTPUT` reads as `OUTPUT >= NUMBER`.
+    let s = spec(
+        r#""vary": {"drive.voltage": {"values": [1, 5]}}, "outputs": ["displacement_m"],
+            "constraints": ["1e-6 <= displacement_m"]"#,
+    );
+    ok(&["sweep", "--spec", &s, "--out", o, "--force"]);
+    let text = std::fs::read_to_string(&out).unwrap();
+    let feasible: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .map(|l| if l.contains(",true,") { "t" } else { "f" })
+        .collect();
+    assert_eq!(feasible, ["f", "t"], "{text}");
+    // An optimiser asked for 1e8 global points.
+    let s = spec(
+        r#""vary": {"drive.voltage": {"range": [1, 5]}}, "outputs": ["displacement_m"],
+            "objective": {"maximize": "displacement_m"}, "optimizer": {"global": 100000000}"#,
+    );
+    refused(&["optimize", "--spec", &s], "optimizer.global = 100000000");
+    // One part of 1000: the missing ones listed briefly.
+    let s =
+        spec(r#""vary": {"drive.voltage": {"values": [1, 2, 3]}}, "outputs": ["displacement_m"]"#);
+    let part = dir.join("p.csv");
+    ok(&[
+        "sweep",
+        "--spec",
+        &s,
+        "--out",
+        part.to_str().unwrap(),
+        "--shard",
+        "1/1000",
+    ]);
+    let res = etact(&[
+        "sweep",
+        "merge",
+        part.to_str().unwrap(),
+        "--out",
+        dir.join("m.csv").to_str().unwrap(),
+    ]);
+    let msg = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2));
+    assert!(
+        msg.contains("missing shards 2/1000, 3/1000") && msg.contains("(999 in all)"),
+        "{msg}"
+    );
+    assert!(msg.len() < 300, "{msg}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -457,10 +457,11 @@ fn the_frame_inertia_shows_the_resonance() {
     )
     .unwrap();
     let (y, ys) = (&dy.outputs[4].1, &qs.outputs[4].1);
-    // The static limit: the frame's and the closed form's DC displacement agree to the
-    // frame's discretisation (its elements are exact for Euler–Bernoulli beams:
-    // round-off, measured 3e-9).
-    assert!((y.dc / ys.dc - 1.0).abs() < 1e-6, "{} vs {}", y.dc, ys.dc);
+    // The static limit: the frame's and the closed form's DC displacement agree to
+    // round-off (the frame's elements are exact for Euler–Bernoulli beams; measured
+    // 1e-14, the bound the frame's conditioning allows is 16ε × its stiffness contrast
+    // of about 1e8, 4e-7).
+    assert!((y.dc / ys.dc - 1.0).abs() < 1e-10, "{} vs {}", y.dc, ys.dc);
     // Far below f1 the inertia is (f/f1)² of the response.
     for (f, (m, ms)) in freqs
         .iter()
@@ -471,11 +472,11 @@ fn the_frame_inertia_shows_the_resonance() {
         let bound = 2.0 * (f / f1).powi(2) + 1e-9;
         assert!((r - 1.0).abs() < bound, "{f} Hz: {r}");
     }
-    // At f1 the dynamic amplification of the (one-mode-dominated) response is about Q
-    // (the first mode's static participation is below 1, the rest add off resonance).
+    // At f1 the dynamic amplification is Q times the first mode's share of the static
+    // tip displacement (measured 0.997 Q; the other modes add off resonance).
     let amp = y.magnitude[3] / ys.magnitude[3];
     assert!(
-        amp > 0.5 * q && amp < 1.5 * q,
+        amp > 0.95 * q && amp < q,
         "amplification {amp} vs Q {q}"
     );
     // Phase: −90° relative to the quasi-static one at f1, −180° above it.

@@ -313,7 +313,7 @@ fn damaged_parts_are_refused_by_name() {
             std::fs::write(&damaged, lines.join("\n") + "\n").unwrap();
             merge("the part recorded");
             // A value replaced by NaN.
-            let edited = text.replacen(",true,", ",true,", 1);
+            let edited = text.clone();
             let row = edited.lines().nth(3).unwrap().to_string();
             let f: Vec<&str> = row.split(',').collect();
             let mut g = f.clone();
@@ -508,7 +508,7 @@ fn simulate_streams_and_flushes() {
     }
     assert!(j["warnings"].is_array());
     // SIGINT in a long FV run: the rows so far are on stdout, whole.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_etact"))
+    let child = Command::new(env!("CARGO_BIN_EXE_etact"))
         .args(["simulate", "--solver", "fv", "--samples", "2000000"])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

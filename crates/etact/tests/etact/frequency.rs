@@ -475,10 +475,7 @@ fn the_frame_inertia_shows_the_resonance() {
     // At f1 the dynamic amplification is Q times the first mode's share of the static
     // tip displacement (measured 0.997 Q; the other modes add off resonance).
     let amp = y.magnitude[3] / ys.magnitude[3];
-    assert!(
-        amp > 0.95 * q && amp < q,
-        "amplification {amp} vs Q {q}"
-    );
+    assert!(amp > 0.95 * q && amp < q, "amplification {amp} vs Q {q}");
     // Phase: −90° relative to the quasi-static one at f1, −180° above it.
     let lag = |i: usize| y.phase_deg[i] - ys.phase_deg[i];
     assert!((lag(3) + 90.0).abs() < 1.0, "lag at f1 {}", lag(3));

@@ -143,6 +143,37 @@ fn alive(pid: u32) -> bool {
     Path::new(&format!("/proc/{pid}")).exists()
 }
 
+/// Removes the temporary outputs (`.<stem>.tmp-<pid>.<ext>`) that runs killed while
+/// writing `path` left beside it, those whose process is gone.
+fn remove_dead_temporaries(path: &Path) {
+    let stem = path
+        .file_stem()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let prefix = format!(".{stem}.tmp-");
+    let ext = path
+        .extension()
+        .map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let pid = name
+            .strip_prefix(&prefix)
+            .and_then(|r| r.strip_suffix(&ext))
+            .and_then(|p| p.parse::<u32>().ok());
+        if let Some(pid) = pid {
+            if pid != std::process::id() && !alive(pid) {
+                let _ = std::fs::remove_file(e.path());
+            }
+        }
+    }
+}
+
 /// Takes the directory's lock for this process: refuses when another live process holds
 /// it (two sweeps into one file), takes over a dead one's.
 fn lock(dir: &Path, target: &Path) -> Result<(), ExploreError> {
@@ -301,6 +332,7 @@ impl Plan {
             pareto: meta.pareto.clone(),
         };
         let dir = partial_dir(path);
+        remove_dead_temporaries(path);
         let mut records = Vec::new();
         if dir.exists() {
             let found: Option<State> = std::fs::read_to_string(dir.join("state.json"))

@@ -615,3 +615,27 @@ fn the_tried_cases_have_clear_messages() {
     assert!(msg.len() < 300, "{msg}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A temporary output that a run killed while writing the file left beside it (its
+/// process gone) is removed by the next run; one of a live process is not.
+#[test]
+fn dead_runs_temporaries_are_removed() {
+    let dir = scratch("temporaries");
+    let small = write(
+        &dir,
+        "small.json",
+        &format!(
+            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"values": [3, 4]}}}}, "outputs": ["displacement_m"]}}"#,
+            data("paper-table2-v.json")
+        ),
+    );
+    // No process has a pid above the kernel's pid_max (at most 2²²).
+    let dead = dir.join(".o.tmp-99999999.csv");
+    let live = dir.join(format!(".o.tmp-{}.csv", std::process::id()));
+    std::fs::write(&dead, "half a file").unwrap();
+    std::fs::write(&live, "another run's file").unwrap();
+    ok(&["sweep", "--spec", &small, "--out", dir.join("o.csv").to_str().unwrap()]);
+    assert!(!dead.exists(), "the dead run's temporary is left");
+    assert!(live.exists(), "a live process's temporary was removed");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -634,7 +634,13 @@ fn dead_runs_temporaries_are_removed() {
     let live = dir.join(format!(".o.tmp-{}.csv", std::process::id()));
     std::fs::write(&dead, "half a file").unwrap();
     std::fs::write(&live, "another run's file").unwrap();
-    ok(&["sweep", "--spec", &small, "--out", dir.join("o.csv").to_str().unwrap()]);
+    ok(&[
+        "sweep",
+        "--spec",
+        &small,
+        "--out",
+        dir.join("o.csv").to_str().unwrap(),
+    ]);
     assert!(!dead.exists(), "the dead run's temporary is left");
     assert!(live.exists(), "a live process's temporary was removed");
     let _ = std::fs::remove_dir_all(&dir);

@@ -619,27 +619,9 @@ impl PyDesign {
         let r = py
             .detach(|| {
                 let model = settings.model(design)?;
-                if frame {
-                    let dynamics = etact::frame::FrameDynamics::new(
-                        design,
-                        &etact::FrameOptions::default(),
-                    )
-                    .map_err(etact::actuator::ModelError::from)?;
-                    etact::actuator::FrequencyResponse::compute_with(
-                        model.as_ref(),
-                        &dynamics,
-                        &frequencies,
-                        drive,
-                    )
-                } else {
-                    let mech = etact::actuator::Mechanics::closed_form(design);
-                    etact::actuator::FrequencyResponse::compute_with(
-                        model.as_ref(),
-                        &mech,
-                        &frequencies,
-                        drive,
-                    )
-                }
+                let options = frame.then(etact::FrameOptions::default);
+                etact::frequency_response(model.as_ref(), options.as_ref(), &frequencies, drive)
+                    .map(|(r, _)| r)
             })
             .map_err(model_err)?;
         let out = to_py(py, &r.to_json())?;

@@ -69,6 +69,92 @@ fn differences(p: &Pair, k: usize, f_max: f64) -> (f64, f64) {
     worst
 }
 
+/// What the table shows: the solvers' agreement and its limit, the cut-off against the
+/// first corner, the U's, and the high-frequency slope.
+fn discussion(doc: &mut Document, pairs: &[Pair], u: &Pair) {
+    // The high-frequency slope of the V in vacuum, over the last decade.
+    let v0 = &pairs[0].analytic.outputs[DISPLACEMENT].1;
+    let n = v0.magnitude_db.len();
+    let ratio = |p: &Pair| cutoff(&p.analytic, DISPLACEMENT) / p.corner;
+    let slope = v0.magnitude_db[n - 1] - v0.magnitude_db[n - 11];
+    doc.para(format!(
+        "The two solvers share no code: their cut-offs agree to better than {CUTOFF_LIMIT:e} and \
+         their magnitudes to {MAGNITUDE_LIMIT:e} up to 100 kHz; above, the finite volumes' \
+         default grid (180 cells a beam) resolves the thermal boundary layer at the anchors, \
+         √(2D/ω) = 5 µm at 1 MHz, by 3 cells, and their magnitude there is a few 1e-4 high, \
+         falling fourfold with each halving of the cells. The cut-off is not the first mode's \
+         corner μ1/2π (last column): the higher modes carry part of the beams' mean rise and \
+         roll off later, so f_c lies above it, by {:.1} % in vacuum and {:.1} % in air for the \
+         V (air's substrate loss raises its f_c from {:.0} Hz to {:.0} Hz). The U's \
+         displacement is the difference of its hot and cold arms' expansions: their common \
+         slow mode largely cancels in it, and its cut-off is {:.1} times its first corner. \
+         At high frequency the heat stays where it is generated: the beams' mean rise, and the \
+         displacement, tend to q/(jω·ρc_p), falling 20 dB a decade with phase −90° \
+         ({slope:.1} dB over the last decade of the V in vacuum).",
+        ratio(&pairs[0]) * 100.0 - 100.0,
+        ratio(&pairs[1]) * 100.0 - 100.0,
+        cutoff(&pairs[0].analytic, DISPLACEMENT),
+        cutoff(&pairs[1].analytic, DISPLACEMENT),
+        ratio(u),
+    ));
+}
+
+/// The table's row of one case: DC sensitivity, both cut-offs and their difference, the
+/// phase at the cut-off, the worst differences, and f_c/(μ1/2π).
+fn table_row(p: &Pair) -> Vec<String> {
+    let (fa, fv) = (
+        cutoff(&p.analytic, DISPLACEMENT),
+        cutoff(&p.fv, DISPLACEMENT),
+    );
+    let (dm, dp) = differences(p, DISPLACEMENT, 1e5);
+    vec![
+        p.label.clone(),
+        format!("{:.4}", p.analytic.outputs[DISPLACEMENT].1.dc * 1e6),
+        format!("{fa:.3}"),
+        format!("{fv:.3}"),
+        format!("{:.1e}", (fv / fa - 1.0).abs()),
+        format!(
+            "{:.2}",
+            p.analytic.phase_at_cutoff_deg[DISPLACEMENT]
+                .1
+                .unwrap_or(f64::NAN)
+        ),
+        format!("{dm:.1e}"),
+        format!("{dp:.1e}"),
+        format!("{:.3}", fa / p.corner),
+    ]
+}
+
+/// The three criteria of one case: the two solvers' cut-offs, magnitudes to 100 kHz
+/// and phases to 1 MHz agree.
+fn agreement(p: &Pair) -> Vec<Criterion> {
+    let rel = (cutoff(&p.fv, DISPLACEMENT) / cutoff(&p.analytic, DISPLACEMENT) - 1.0).abs();
+    let (dm, dp) = differences(p, DISPLACEMENT, 1e5);
+    let check = |what: &str, measured: f64, limit: f64, unit: &str| Criterion {
+        name: format!("Bode, {}: displacement {what}", p.label),
+        measured,
+        limit,
+        limit_text: format!("< {limit:e}{unit}"),
+        unit: unit.trim().into(),
+        passed: measured < limit,
+    };
+    vec![
+        check(
+            "cut-off |f_FV − f_analytic| / f_analytic",
+            rel,
+            CUTOFF_LIMIT,
+            "",
+        ),
+        check(
+            "magnitude max |H_FV/H_analytic − 1|, 1 Hz–100 kHz",
+            dm,
+            MAGNITUDE_LIMIT,
+            "",
+        ),
+        check("phase max |Δφ|, 1 Hz–1 MHz", dp, PHASE_LIMIT, " rad"),
+    ]
+}
+
 fn cutoff(r: &FrequencyResponse, k: usize) -> f64 {
     r.cutoff_hz[k].1.unwrap_or(f64::NAN)
 }
@@ -160,63 +246,9 @@ pub(crate) fn build(
             .column(&format!("{key}_fv_dB"), v.magnitude_db.clone())
             .column(&format!("{key}_analytic_phase_deg"), a.phase_deg.clone())
             .column(&format!("{key}_fv_phase_deg"), v.phase_deg.clone());
-        let (fa, fv) = (
-            cutoff(&p.analytic, DISPLACEMENT),
-            cutoff(&p.fv, DISPLACEMENT),
-        );
-        let (dm, dp) = differences(p, DISPLACEMENT, 1e5);
-        let rel = (fv / fa - 1.0).abs();
-        rows.push(vec![
-            p.label.clone(),
-            format!("{:.4}", a.dc * 1e6),
-            format!("{fa:.3}"),
-            format!("{fv:.3}"),
-            format!("{rel:.1e}"),
-            format!(
-                "{:.2}",
-                p.analytic.phase_at_cutoff_deg[DISPLACEMENT]
-                    .1
-                    .unwrap_or(f64::NAN)
-            ),
-            format!("{dm:.1e}"),
-            format!("{dp:.1e}"),
-            format!("{:.3}", fa / p.corner),
-        ]);
+        rows.push(table_row(p));
         if !is_u {
-            let mut check = |name: String, measured: f64, limit: f64, unit: &str| {
-                criteria.push(Criterion {
-                    name,
-                    measured,
-                    limit,
-                    limit_text: format!("< {limit:e}{unit}"),
-                    unit: unit.trim().into(),
-                    passed: measured < limit,
-                });
-            };
-            check(
-                format!(
-                    "Bode, {}: displacement cut-off |f_FV − f_analytic| / f_analytic",
-                    p.label
-                ),
-                rel,
-                CUTOFF_LIMIT,
-                "",
-            );
-            check(
-                format!(
-                    "Bode, {}: displacement magnitude max |H_FV/H_analytic − 1|, 1 Hz–100 kHz",
-                    p.label
-                ),
-                dm,
-                MAGNITUDE_LIMIT,
-                "",
-            );
-            check(
-                format!("Bode, {}: displacement phase max |Δφ|, 1 Hz–1 MHz", p.label),
-                dp,
-                PHASE_LIMIT,
-                " rad",
-            );
+            criteria.extend(agreement(p));
         }
     }
     let chart = |file: &str, title: &str, y: &str, series: Vec<Series>| Chart {
@@ -271,31 +303,7 @@ pub(crate) fn build(
         ],
         rows,
     );
-    // The high-frequency slope of the V in vacuum, over the last decade.
-    let v0 = &pairs[0].analytic.outputs[DISPLACEMENT].1;
-    let n = f.len();
-    let ratio = |p: &Pair| cutoff(&p.analytic, DISPLACEMENT) / p.corner;
-    let slope = v0.magnitude_db[n - 1] - v0.magnitude_db[n - 11];
-    doc.para(format!(
-        "The two solvers share no code: their cut-offs agree to better than {CUTOFF_LIMIT:e} and \
-         their magnitudes to {MAGNITUDE_LIMIT:e} up to 100 kHz; above, the finite volumes' \
-         default grid (180 cells a beam) resolves the thermal boundary layer at the anchors, \
-         √(2D/ω) = 5 µm at 1 MHz, by 3 cells, and their magnitude there is a few 1e-4 high, \
-         falling fourfold with each halving of the cells. The cut-off is not the first mode's \
-         corner μ1/2π (last column): the higher modes carry part of the beams' mean rise and \
-         roll off later, so f_c lies above it, by {:.1} % in vacuum and {:.1} % in air for the \
-         V (air's substrate loss raises its f_c from {:.0} Hz to {:.0} Hz). The U's \
-         displacement is the difference of its hot and cold arms' expansions: their common \
-         slow mode largely cancels in it, and its cut-off is {:.1} times its first corner. \
-         At high frequency the heat stays where it is generated: the beams' mean rise, and the \
-         displacement, tend to q/(jω·ρc_p), falling 20 dB a decade with phase −90° \
-         ({slope:.1} dB over the last decade of the V in vacuum).",
-        ratio(&pairs[0]) * 100.0 - 100.0,
-        ratio(&pairs[1]) * 100.0 - 100.0,
-        cutoff(&pairs[0].analytic, DISPLACEMENT),
-        cutoff(&pairs[1].analytic, DISPLACEMENT),
-        ratio(&u),
-    ));
+    discussion(doc, &pairs, &u);
     laws(out, doc, &f, &log_f)?;
     Ok(criteria)
 }

@@ -35,6 +35,7 @@
 
 mod benchmark;
 mod cost;
+mod frequency;
 mod solver;
 mod summary;
 
@@ -63,6 +64,7 @@ pub use etact_actuator::{
 pub use etact_analytic::{AnalyticModel, AnalyticOptions, SeriesRoute};
 pub use etact_frame::{FrameOptions, FrameSummary, MechanicsChoice, UFrame};
 pub use etact_fv::{FvOptions, FvSolver, Integrator, LinearSolver};
+pub use frequency::{Resonance, frequency_response};
 pub use solver::{SolverChoice, SolverSettings, constant_properties_warning};
 pub use summary::{
     DesignSummary, QUASI_STATIC_WARNING, SUMMARY_FREQUENCIES, buckling_warning, summarize,

@@ -109,7 +109,7 @@ fn verify(p: &Part) -> Result<(), ExploreError> {
         );
     };
     let s = p.meta.shard.expect("parts have a shard");
-    let expected = (p.meta.designs + s.count - s.index) / s.count;
+    let expected = s.len_of(p.meta.designs);
     if rec.evaluated != expected {
         return bad(format!(
             "records {} designs, shard {}/{} has {expected}",
@@ -129,13 +129,7 @@ fn verify(p: &Part) -> Result<(), ExploreError> {
             rec.rows, s.index, s.count
         ));
     }
-    let mut sum = crate::sweep::Fnv64::default();
-    let mut line = String::new();
-    for r in 0..p.table.rows() {
-        line.clear();
-        p.table.csv_row(r, &mut line);
-        sum.update(line.as_bytes());
-    }
+    let sum = crate::sweep::checksum_rows(&p.table, crate::sweep::Fnv64::default());
     if sum.hex() != rec.checksum {
         return bad(format!(
             "the rows' checksum is {}, the part recorded {} when written (corrupted or edited)",
@@ -146,38 +140,12 @@ fn verify(p: &Part) -> Result<(), ExploreError> {
     Ok(())
 }
 
-/// Joins the parts of one sharded sweep (`etact sweep --shard K/N`, CSV or Parquet)
-/// into `out`, byte for byte the file a single run writes, under a temporary name
-/// renamed when complete. Refuses parts of different specs, a missing or doubled
-/// shard, rows outside their shard, a part whose rows differ from its record (row
-/// count, checksum), and an output that is one of the parts.
-pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError> {
-    if parts.is_empty() {
-        return Err(ExploreError::Merge("no parts given".into()));
-    }
-    if let Some(p) = parts.iter().find(|p| same_file(p, out)) {
-        return Err(ExploreError::Merge(format!(
-            "the output {} is one of the parts ({}): give another file",
-            out.display(),
-            p.display()
-        )));
-    }
-    if let Some(p) = parts.iter().find(|p| !p.is_file()) {
-        return Err(ExploreError::Merge(format!(
-            "{}: no such part",
-            p.display()
-        )));
-    }
-    let parts: Vec<Part> = parts
-        .iter()
-        .map(|p| read_part(p))
-        .collect::<Result<_, _>>()?;
+/// Checks that the parts come from one sweep: one spec, design count, filter and
+/// objectives, one number of shards and the same columns.
+fn same_sweep(parts: &[Part]) -> Result<(), ExploreError> {
     let first = &parts[0];
     let shard_of = |p: &Part| p.meta.shard.expect("parts have a shard");
     let n = shard_of(first).count;
-    for p in &parts {
-        verify(p)?;
-    }
     for p in &parts[1..] {
         let differ = |what: String| {
             Err(ExploreError::Merge(format!(
@@ -218,6 +186,42 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError
             )));
         }
     }
+    Ok(())
+}
+
+/// Joins the parts of one sharded sweep (`etact sweep --shard K/N`, CSV or Parquet)
+/// into `out`, byte for byte the file a single run writes, under a temporary name
+/// renamed when complete. Refuses parts of different specs, a missing or doubled
+/// shard, rows outside their shard, a part whose rows differ from its record (row
+/// count, checksum), and an output that is one of the parts.
+pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError> {
+    if parts.is_empty() {
+        return Err(ExploreError::Merge("no parts given".into()));
+    }
+    if let Some(p) = parts.iter().find(|p| same_file(p, out)) {
+        return Err(ExploreError::Merge(format!(
+            "the output {} is one of the parts ({}): give another file",
+            out.display(),
+            p.display()
+        )));
+    }
+    if let Some(p) = parts.iter().find(|p| !p.is_file()) {
+        return Err(ExploreError::Merge(format!(
+            "{}: no such part",
+            p.display()
+        )));
+    }
+    let parts: Vec<Part> = parts
+        .iter()
+        .map(|p| read_part(p))
+        .collect::<Result<_, _>>()?;
+    let first = &parts[0];
+    let shard_of = |p: &Part| p.meta.shard.expect("parts have a shard");
+    let n = shard_of(first).count;
+    for p in &parts {
+        verify(p)?;
+    }
+    same_sweep(&parts)?;
     let mut by_shard: Vec<Option<&Part>> = vec![None; n];
     for p in &parts {
         let k = shard_of(p).index;
@@ -272,7 +276,7 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<MergeSummary, ExploreError
                 })?;
             index.push(i);
         }
-        let expected = (designs + n - s.index) / n;
+        let expected = s.len_of(designs);
         if !first.meta.filter && ids.len() != expected {
             return Err(ExploreError::Merge(format!(
                 "{}: {} rows, shard {}/{n} has {expected} designs (an interrupted run?)",

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::ExploreError;
 use crate::plan::Plan;
 use crate::sweep::{
-    FileFormat, Fnv64, META_KEY, PartRecord, Shard, filter_feasible, insert_pareto,
+    FileFormat, Fnv64, META_KEY, PartRecord, Shard, checksum_rows, filter_feasible, insert_pareto,
 };
 use crate::table::{ColumnData, ParquetSink, Table};
 
@@ -119,18 +119,6 @@ fn segment_path(dir: &Path, k: usize) -> PathBuf {
     dir.join(format!("segment-{k:08}.parquet"))
 }
 
-/// The designs of a shard: design j of it is `offset + stride·j`, for j < count.
-fn geometry(designs: usize, shard: Option<Shard>) -> (usize, usize, usize) {
-    match shard {
-        None => (0, 1, designs),
-        Some(s) => (
-            s.index - 1,
-            s.count,
-            (designs + s.count - s.index) / s.count,
-        ),
-    }
-}
-
 /// Writes `bytes` to `path` under a temporary name beside it, then renames.
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ExploreError> {
     let tmp = path.with_extension("tmp");
@@ -222,18 +210,6 @@ fn read_segment_record(p: &Path) -> Result<SegmentRecord, ExploreError> {
         .map_err(|e| ExploreError::Merge(format!("{}: bad segment record: {e}", p.display())))
 }
 
-/// `sum` continued over a table's rows, as their canonical CSV lines (on the segment
-/// writer's thread, beside the pool's evaluation of the next segment).
-fn checksum_rows(t: &Table, mut sum: Fnv64) -> Fnv64 {
-    let mut line = String::new();
-    for r in 0..t.rows() {
-        line.clear();
-        t.csv_row(r, &mut line);
-        sum.update(line.as_bytes());
-    }
-    sum
-}
-
 /// The non-dominated set of the feasible rows, streamed: a candidate dominated by a
 /// member of the front so far is not on the final front; one that is not removes the
 /// members it dominates. The same set as [`crate::pareto::non_dominated`] over all rows
@@ -276,7 +252,7 @@ impl Plan {
     /// The cost of the sweep (or shard) of `count` designs, from up to 8 of them spread
     /// over it, evaluated one after the other (fewer if they take over 2 s in all).
     pub fn estimate(&self, shard: Option<Shard>, count: usize) -> Estimate {
-        let (offset, stride, _) = geometry(self.design_count(), shard);
+        let (offset, stride, _) = Shard::geometry(shard, self.design_count());
         let want = count.min(8);
         let t0 = Instant::now();
         let mut indices = Vec::new();
@@ -320,7 +296,7 @@ impl Plan {
         let format = FileFormat::of(path)?;
         let shard = options.shard;
         let meta = self.meta(shard);
-        let (offset, stride, count) = geometry(self.design_count(), shard);
+        let (offset, stride, count) = Shard::geometry(shard, self.design_count());
         let segments = count.div_ceil(SEGMENT_DESIGNS).max(1);
         let state = State {
             version: 1,
@@ -333,52 +309,77 @@ impl Plan {
         };
         let dir = partial_dir(path);
         remove_dead_temporaries(path);
-        let mut records = Vec::new();
-        if dir.exists() {
-            let found: Option<State> = std::fs::read_to_string(dir.join("state.json"))
-                .ok()
-                .and_then(|t| serde_json::from_str(&t).ok());
-            if options.resume {
-                lock(&dir, path)?;
-                if found.as_ref() != Some(&state) {
-                    return Err(ExploreError::spec(format!(
-                        "{}: the interrupted sweep in {} is of another spec or shard, or unreadable: it cannot be continued by this one (discard it to start afresh)",
-                        path.display(),
-                        dir.display()
-                    )));
-                }
-                records = completed(&dir, segments)?;
-            } else if options.overwrite {
-                lock(&dir, path)?;
-                std::fs::remove_dir_all(&dir).map_err(|e| ExploreError::io(&dir, e))?;
-            } else {
-                let done = completed(&dir, segments)?.len();
-                return Err(ExploreError::spec(format!(
-                    "{}: an interrupted sweep of this file is in {} ({done} of {segments} segments of {SEGMENT_DESIGNS} designs done): resume it, or discard it to start afresh",
-                    path.display(),
-                    dir.display()
-                )));
-            }
-        }
-        if !dir.exists() {
-            std::fs::create_dir(&dir).map_err(|e| ExploreError::io(&dir, e))?;
-            lock(&dir, path)?;
-            let json = serde_json::to_string_pretty(&state).expect("state serialises");
-            write_atomic(&dir.join("state.json"), json.as_bytes())?;
-        }
+        let mut records = open_partial(path, &dir, &state, options, segments)?;
         let resumed_segments = records.len();
         let resumed = (resumed_segments * SEGMENT_DESIGNS).min(count);
         if let Some(p) = progress {
             p(resumed as u64);
         }
+        let mut compute = Duration::ZERO;
+        let written = self.evaluate_segments(
+            &dir,
+            (offset, stride, count),
+            resumed_segments..segments,
+            records.last().map_or_else(Fnv64::default, |r| r.checksum),
+            shard,
+            progress,
+            &mut compute,
+        )?;
+        records.extend(written);
+        let checksum = records.last().map_or_else(Fnv64::default, |r| r.checksum);
+        let (errors, feasible, rows, least) = totals(&records);
+        // The Pareto front, streamed over the segments.
+        let front = if shard.is_none() && !meta.pareto.is_empty() {
+            Some(pareto_front(&dir, segments, &meta.pareto)?)
+        } else {
+            None
+        };
+        // The target, from the segments.
+        let mut meta = meta;
+        if shard.is_some() {
+            meta.part = Some(PartRecord::of(shard, meta.designs, rows, checksum));
+        }
+        let tmp = crate::sweep::temporary_beside(path);
+        let written = write_from_segments(&dir, segments, &tmp, format, &mut meta, front.as_ref());
+        if let Err(e) = written {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(e);
+        }
+        std::fs::rename(&tmp, path).map_err(|e| ExploreError::io(path, e))?;
+        std::fs::remove_dir_all(&dir).map_err(|e| ExploreError::io(&dir, e))?;
+        Ok(FileSummary {
+            evaluated: count,
+            resumed,
+            errors,
+            feasible,
+            rows,
+            compute,
+            elapsed: start.elapsed(),
+            least_violating: (feasible == 0 && count > 0).then_some(least).flatten(),
+        })
+    }
+
+    /// Evaluates the segments `range` (each on the pool) and stores each (tabulated,
+    /// checked and written by a thread of their own while the pool evaluates the next,
+    /// at most one waiting); `checksum` is that of the rows before them. Returns their
+    /// records; adds the evaluation's wall-clock time to `compute`.
+    #[allow(clippy::too_many_arguments)] // one argument per part of the run's state
+    fn evaluate_segments(
+        &self,
+        dir: &Path,
+        (offset, stride, count): (usize, usize, usize),
+        range: std::ops::Range<usize>,
+        checksum: Fnv64,
+        shard: Option<Shard>,
+        progress: Option<&(dyn Fn(u64) + Sync)>,
+        compute: &mut Duration,
+    ) -> Result<Vec<SegmentRecord>, ExploreError> {
         // The segments still to do: evaluated on the pool, written by a thread of their
         // own while the next is evaluated (at most one waiting).
-        let mut compute = Duration::ZERO;
-        let mut checksum = records.last().map_or_else(Fnv64::default, |r| r.checksum);
+        let mut checksum = checksum;
         let (tx, rx) =
             std::sync::mpsc::sync_channel::<(usize, Vec<usize>, Vec<crate::sweep::Row>)>(1);
-        let written = std::thread::scope(|scope| -> Result<Vec<SegmentRecord>, ExploreError> {
-            let dir = &dir;
+        std::thread::scope(|scope| -> Result<Vec<SegmentRecord>, ExploreError> {
             let checksum = &mut checksum;
             // Tabulated, checked and written by a thread of their own while the pool
             // evaluates the next segment.
@@ -419,7 +420,7 @@ impl Plan {
                 }
                 Ok(out)
             });
-            for k in resumed_segments..segments {
+            for k in range {
                 let t0 = Instant::now();
                 let js = k * SEGMENT_DESIGNS..((k + 1) * SEGMENT_DESIGNS).min(count);
                 let indices: Vec<usize> = js.map(|j| offset + stride * j).collect();
@@ -437,7 +438,7 @@ impl Plan {
                         r
                     })
                     .collect();
-                compute += t0.elapsed();
+                *compute += t0.elapsed();
                 if let Some(p) = progress {
                     p(done.load(Ordering::Relaxed) % BATCH);
                 }
@@ -448,84 +449,108 @@ impl Plan {
             }
             drop(tx);
             writer.join().expect("the segment writer does not panic")
-        })?;
-        records.extend(written);
-        // The totals.
-        let mut errors = 0;
-        let mut feasible = 0;
-        let mut rows = 0;
-        let mut least: Option<(usize, f64, String)> = None;
-        for r in &records {
-            errors += r.errors;
-            feasible += r.feasible;
-            rows += r.rows;
-            if let Some((i, bits, d)) = &r.least {
-                let v = f64::from_bits(*bits);
-                if least.as_ref().is_none_or(|l| v < l.1) {
-                    least = Some((*i, v, d.clone()));
-                }
-            }
-        }
-        // The Pareto front, streamed over the segments.
-        let front = if shard.is_none() && !meta.pareto.is_empty() {
-            let mut front = Front::default();
-            for k in 0..segments {
-                let (_, t) = read_segment(&segment_path(&dir, k))?;
-                let ids = design_ids(&t)?;
-                let feas = t.flags("feasible").expect("a feasible column");
-                let cols: Vec<&[f64]> = meta
-                    .pareto
-                    .iter()
-                    .map(|(n, _)| t.numbers(n).expect("objectives are numeric"))
-                    .collect();
-                for r in 0..t.rows() {
-                    if !feas[r] {
-                        continue;
-                    }
-                    let p: Vec<f64> = cols
-                        .iter()
-                        .zip(&meta.pareto)
-                        .map(|(c, (_, max))| if *max { c[r] } else { -c[r] })
-                        .collect();
-                    if p.iter().all(|x| !x.is_nan()) {
-                        front.offer(ids[r], p);
-                    }
-                }
-            }
-            Some(front.designs())
-        } else {
-            None
-        };
-        // The target, from the segments.
-        let mut meta = meta;
-        if shard.is_some() {
-            meta.part = Some(PartRecord {
-                evaluated: count,
-                first_design: (count > 0).then_some(offset),
-                last_design: (count > 0).then(|| offset + stride * (count - 1)),
-                rows,
-                checksum: checksum.hex(),
-            });
-        }
-        let tmp = crate::sweep::temporary_beside(path);
-        let written = write_from_segments(&dir, segments, &tmp, format, &mut meta, front.as_ref());
-        if let Err(e) = written {
-            let _ = std::fs::remove_file(&tmp);
-            return Err(e);
-        }
-        std::fs::rename(&tmp, path).map_err(|e| ExploreError::io(path, e))?;
-        std::fs::remove_dir_all(&dir).map_err(|e| ExploreError::io(&dir, e))?;
-        Ok(FileSummary {
-            evaluated: count,
-            resumed,
-            errors,
-            feasible,
-            rows,
-            compute,
-            elapsed: start.elapsed(),
-            least_violating: (feasible == 0 && count > 0).then_some(least).flatten(),
         })
     }
+}
+
+/// Opens the directory of the segments: continues an interrupted sweep (`resume`, its
+/// state matching), discards it (`overwrite`), refuses it otherwise, or creates it.
+/// Returns the records of the segments already done.
+fn open_partial(
+    path: &Path,
+    dir: &Path,
+    state: &State,
+    options: FileOptions,
+    segments: usize,
+) -> Result<Vec<SegmentRecord>, ExploreError> {
+    let mut records = Vec::new();
+    if dir.exists() {
+        let found: Option<State> = std::fs::read_to_string(dir.join("state.json"))
+            .ok()
+            .and_then(|t| serde_json::from_str(&t).ok());
+        if options.resume {
+            lock(dir, path)?;
+            if found.as_ref() != Some(state) {
+                return Err(ExploreError::spec(format!(
+                    "{}: the interrupted sweep in {} is of another spec or shard, or unreadable: it cannot be continued by this one (discard it to start afresh)",
+                    path.display(),
+                    dir.display()
+                )));
+            }
+            records = completed(dir, segments)?;
+        } else if options.overwrite {
+            lock(dir, path)?;
+            std::fs::remove_dir_all(dir).map_err(|e| ExploreError::io(dir, e))?;
+        } else {
+            let done = completed(dir, segments)?.len();
+            return Err(ExploreError::spec(format!(
+                "{}: an interrupted sweep of this file is in {} ({done} of {segments} segments of {SEGMENT_DESIGNS} designs done): resume it, or discard it to start afresh",
+                path.display(),
+                dir.display()
+            )));
+        }
+    }
+    if !dir.exists() {
+        std::fs::create_dir(dir).map_err(|e| ExploreError::io(dir, e))?;
+        lock(dir, path)?;
+        let json = serde_json::to_string_pretty(&state).expect("state serialises");
+        write_atomic(&dir.join("state.json"), json.as_bytes())?;
+    }
+    Ok(records)
+}
+
+/// The totals of the segments' records: errors, feasible designs, rows, and the least
+/// violating design.
+fn totals(records: &[SegmentRecord]) -> (usize, usize, usize, Option<(usize, f64, String)>) {
+    let mut errors = 0;
+    let mut feasible = 0;
+    let mut rows = 0;
+    let mut least: Option<(usize, f64, String)> = None;
+    for r in records {
+        errors += r.errors;
+        feasible += r.feasible;
+        rows += r.rows;
+        if let Some((i, bits, d)) = &r.least {
+            let v = f64::from_bits(*bits);
+            if least.as_ref().is_none_or(|l| v < l.1) {
+                least = Some((*i, v, d.clone()));
+            }
+        }
+    }
+    (errors, feasible, rows, least)
+}
+
+/// The designs on the Pareto front of the objectives (`true` = maximise), streamed over
+/// the segments.
+fn pareto_front(
+    dir: &Path,
+    segments: usize,
+    objectives: &[(String, bool)],
+) -> Result<std::collections::HashSet<i64>, ExploreError> {
+    let mut front = Front::default();
+    for k in 0..segments {
+        let (_, t) = read_segment(&segment_path(dir, k))?;
+        let ids = design_ids(&t)?;
+        let feas = t.flags("feasible").expect("a feasible column");
+        let cols: Vec<&[f64]> = objectives
+            .iter()
+            .map(|(n, _)| t.numbers(n).expect("objectives are numeric"))
+            .collect();
+        for r in 0..t.rows() {
+            if !feas[r] {
+                continue;
+            }
+            let p: Vec<f64> = cols
+                .iter()
+                .zip(objectives)
+                .map(|(c, (_, max))| if *max { c[r] } else { -c[r] })
+                .collect();
+            if p.iter().all(|x| !x.is_nan()) {
+                front.offer(ids[r], p);
+            }
+        }
+    }
+    Ok(front.designs())
 }
 
 fn read_segment(p: &Path) -> Result<(Vec<(String, String)>, Table), ExploreError> {

@@ -72,6 +72,24 @@ impl Shard {
     fn contains(self, design: usize) -> bool {
         design % self.count == self.index - 1
     }
+
+    /// Its designs among `designs`: design j of the shard is `offset + stride·j`, for
+    /// j < count; the whole sweep when `shard` is `None`.
+    pub fn geometry(shard: Option<Self>, designs: usize) -> (usize, usize, usize) {
+        match shard {
+            None => (0, 1, designs),
+            Some(s) => (
+                s.index - 1,
+                s.count,
+                (designs + s.count - s.index) / s.count,
+            ),
+        }
+    }
+
+    /// How many of `designs` are in this shard.
+    pub fn len_of(self, designs: usize) -> usize {
+        Self::geometry(Some(self), designs).2
+    }
 }
 
 /// The metadata a part of a sharded sweep carries (CSV: its first line; Parquet: the
@@ -102,6 +120,33 @@ pub(crate) struct PartRecord {
     pub(crate) last_design: Option<usize>,
     pub(crate) rows: usize,
     pub(crate) checksum: String,
+}
+
+impl PartRecord {
+    /// The record of a part of `shard` of a sweep of `designs`, with `rows` rows of
+    /// checksum `sum`.
+    pub(crate) fn of(shard: Option<Shard>, designs: usize, rows: usize, sum: Fnv64) -> Self {
+        let (offset, stride, count) = Shard::geometry(shard, designs);
+        Self {
+            evaluated: count,
+            first_design: (count > 0).then_some(offset),
+            last_design: (count > 0).then(|| offset + stride * (count - 1)),
+            rows,
+            checksum: sum.hex(),
+        }
+    }
+}
+
+/// `sum` continued over a table's rows, as their canonical CSV lines: what a part's
+/// checksum covers, whatever its format.
+pub(crate) fn checksum_rows(t: &Table, mut sum: Fnv64) -> Fnv64 {
+    let mut line = String::new();
+    for r in 0..t.rows() {
+        line.clear();
+        t.csv_row(r, &mut line);
+        sum.update(line.as_bytes());
+    }
+    sum
 }
 
 /// FNV-1a, 64 bits: a checksum whose value is fixed by its definition.
@@ -577,21 +622,12 @@ pub(crate) fn write_table(table: &Table, meta: &Meta, path: &Path) -> Result<(),
     if let Some(s) = meta.shard {
         meta.columns = table.schema();
         if meta.part.is_none() {
-            let count = (meta.designs + s.count - s.index) / s.count;
-            let mut sum = Fnv64::default();
-            let mut line = String::new();
-            for r in 0..table.rows() {
-                line.clear();
-                table.csv_row(r, &mut line);
-                sum.update(line.as_bytes());
-            }
-            meta.part = Some(PartRecord {
-                evaluated: count,
-                first_design: (count > 0).then_some(s.index - 1),
-                last_design: (count > 0).then(|| s.index - 1 + s.count * (count - 1)),
-                rows: table.rows(),
-                checksum: sum.hex(),
-            });
+            meta.part = Some(PartRecord::of(
+                Some(s),
+                meta.designs,
+                table.rows(),
+                checksum_rows(table, Fnv64::default()),
+            ));
         }
     }
     let json = serde_json::to_string(&meta).expect("metadata serialises");
@@ -628,14 +664,7 @@ fn write_parquet_by_segment(
     let seg = crate::stream::SEGMENT_DESIGNS;
     let mut sink = crate::table::ParquetSink::create(path, &table.schema(), kv)?;
     // The position of each row's design in the shard's order.
-    let (offset, stride, count) = match shard {
-        None => (0, 1, designs),
-        Some(s) => (
-            s.index - 1,
-            s.count,
-            (designs + s.count - s.index) / s.count,
-        ),
-    };
+    let (offset, stride, count) = Shard::geometry(shard, designs);
     let ids: Vec<usize> = match table.column("design") {
         Some(ColumnData::Integer(v)) => v
             .iter()

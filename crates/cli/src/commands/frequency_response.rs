@@ -89,12 +89,10 @@ pub fn run(a: &FrequencyResponseArgs, out: &mut impl Write) -> Result<(), Failur
         DriveArg::SmallSignal => FrequencyDrive::SmallSignal,
         DriveArg::Ac => FrequencyDrive::Ac,
     };
-    let mut resonance = None;
-    let r = match a.mechanics.mechanics {
+    let frame = match a.mechanics.mechanics {
         MechanicsArg::Linear => {
             a.mechanics.check()?;
-            let mech = etact::actuator::Mechanics::closed_form(&design);
-            FrequencyResponse::compute_with(model.as_ref(), &mech, &frequencies, drive)?
+            None
         }
         MechanicsArg::Frame => {
             if a.mechanics.shuttle_expansion {
@@ -102,13 +100,7 @@ pub fn run(a: &FrequencyResponseArgs, out: &mut impl Write) -> Result<(), Failur
                     "--shuttle-expansion is not available in the frequency response (it has no oscillating shuttle-mean rise)",
                 ));
             }
-            let dynamics = etact::frame::FrameDynamics::new(&design, &a.mechanics.frame_options())
-                .map_err(etact::actuator::ModelError::from)?;
-            resonance = Some((
-                dynamics.natural_frequencies()[0],
-                dynamics.quality_factors()[0],
-            ));
-            FrequencyResponse::compute_with(model.as_ref(), &dynamics, &frequencies, drive)?
+            Some(a.mechanics.frame_options())
         }
         MechanicsArg::Nonlinear => {
             return Err(Failure::input(
@@ -116,6 +108,8 @@ pub fn run(a: &FrequencyResponseArgs, out: &mut impl Write) -> Result<(), Failur
             ));
         }
     };
+    let (r, resonance) =
+        etact::frequency_response(model.as_ref(), frame.as_ref(), &frequencies, drive)?;
     match format {
         Format::Json => json(out, &r)?,
         Format::Csv => csv(out, &r)?,

@@ -151,70 +151,14 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     if let Some(note) = plan.voltage_note() {
         eprintln!("etact: note: {note}");
     }
-    let to_do = shard.map_or(plan.design_count(), |s| {
-        (plan.design_count() + s.count - s.index) / s.count
-    });
+    let to_do = Shard::geometry(shard, plan.design_count()).2;
     let threads = a.threads.map(usize::from);
     let n_threads = threads.unwrap_or_else(|| {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
     });
-    let estimate = plan.estimate(shard, to_do);
-    let seconds = estimate.seconds_per_design * to_do as f64 / n_threads as f64;
-    let bytes = estimate.bytes_per_row * to_do as f64;
-    let free = free_bytes(path);
-    eprintln!(
-        "etact: estimate: {to_do} designs × {:.3e} s (measured on {} of them) on {n_threads} thread{} ≈ {}; output about {} (CSV){}",
-        estimate.seconds_per_design,
-        estimate.sampled,
-        if n_threads == 1 { "" } else { "s" },
-        progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15))),
-        bytes_text(bytes),
-        free.map_or(String::new(), |f| format!(", {} free", bytes_text(f)))
-    );
-    // The segments and the file, side by side for a moment: twice the output.
-    let too_big = free.is_some_and(|f| 2.0 * bytes > f);
-    if (seconds > CONFIRM_SECONDS || too_big) && !a.yes {
-        return Err(Failure::input(format!(
-            "the sweep would {}: --yes runs it anyway (or shard it: --shard K/N)",
-            if too_big {
-                format!(
-                    "need about {} of disk for its output beside {} free",
-                    bytes_text(2.0 * bytes),
-                    bytes_text(free.unwrap_or(0.0))
-                )
-            } else {
-                format!(
-                    "take about {}",
-                    progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15)))
-                )
-            }
-        )));
-    }
+    confirm(&plan, shard, to_do, n_threads, path, a.yes)?;
     let bar = progress::bar(to_do, "sweep");
-    // Without a terminal (a batch job's log), a line a minute.
-    let log = (bar.is_hidden()).then(|| {
-        std::sync::Mutex::new((std::time::Instant::now(), std::time::Instant::now(), 0u64))
-    });
-    let tick = |n: u64| {
-        bar.inc(n);
-        if let Some(log) = &log {
-            let mut g = log
-                .lock()
-                .unwrap_or_else(std::sync::PoisonError::into_inner);
-            g.2 += n;
-            if g.1.elapsed().as_secs_f64() >= 60.0 {
-                g.1 = std::time::Instant::now();
-                let done = g.2;
-                let t = g.0.elapsed().as_secs_f64();
-                let left = t / done.max(1) as f64 * to_do.saturating_sub(done as usize) as f64;
-                eprintln!(
-                    "etact: sweep: {done} of {to_do} designs ({:.1} %), about {} left",
-                    100.0 * done as f64 / to_do.max(1) as f64,
-                    progress::human(std::time::Duration::from_secs_f64(left.min(1e15)))
-                );
-            }
-        }
-    };
+    let tick = ticker(&bar, to_do);
     let cpu_before = cpu_seconds();
     let options = etact_explore::FileOptions {
         shard,
@@ -265,6 +209,80 @@ pub fn run(a: &SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
         }
     }
     Ok(())
+}
+
+/// Prints the up-front estimate (designs × the cost measured on a few, the output's size
+/// against the free disk) and refuses, without `yes`, a sweep over an hour or larger
+/// than the disk.
+fn confirm(
+    plan: &Plan,
+    shard: Option<Shard>,
+    to_do: usize,
+    n_threads: usize,
+    path: &Path,
+    yes: bool,
+) -> Result<(), Failure> {
+    let estimate = plan.estimate(shard, to_do);
+    let seconds = estimate.seconds_per_design * to_do as f64 / n_threads as f64;
+    let bytes = estimate.bytes_per_row * to_do as f64;
+    let free = free_bytes(path);
+    eprintln!(
+        "etact: estimate: {to_do} designs × {:.3e} s (measured on {} of them) on {n_threads} thread{} ≈ {}; output about {} (CSV){}",
+        estimate.seconds_per_design,
+        estimate.sampled,
+        if n_threads == 1 { "" } else { "s" },
+        progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15))),
+        bytes_text(bytes),
+        free.map_or(String::new(), |f| format!(", {} free", bytes_text(f)))
+    );
+    // The segments and the file, side by side for a moment: twice the output.
+    let too_big = free.is_some_and(|f| 2.0 * bytes > f);
+    if (seconds > CONFIRM_SECONDS || too_big) && !yes {
+        return Err(Failure::input(format!(
+            "the sweep would {}: --yes runs it anyway (or shard it: --shard K/N)",
+            if too_big {
+                format!(
+                    "need about {} of disk for its output beside {} free",
+                    bytes_text(2.0 * bytes),
+                    bytes_text(free.unwrap_or(0.0))
+                )
+            } else {
+                format!(
+                    "take about {}",
+                    progress::human(std::time::Duration::from_secs_f64(seconds.min(1e15)))
+                )
+            }
+        )));
+    }
+    Ok(())
+}
+
+/// The progress callback: the bar, and without a terminal (a batch job's log) a line a
+/// minute.
+fn ticker(bar: &indicatif::ProgressBar, to_do: usize) -> impl Fn(u64) + Sync + '_ {
+    let log = (bar.is_hidden()).then(|| {
+        std::sync::Mutex::new((std::time::Instant::now(), std::time::Instant::now(), 0u64))
+    });
+    move |n: u64| {
+        bar.inc(n);
+        if let Some(log) = &log {
+            let mut g = log
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            g.2 += n;
+            if g.1.elapsed().as_secs_f64() >= 60.0 {
+                g.1 = std::time::Instant::now();
+                let done = g.2;
+                let t = g.0.elapsed().as_secs_f64();
+                let left = t / done.max(1) as f64 * to_do.saturating_sub(done as usize) as f64;
+                eprintln!(
+                    "etact: sweep: {done} of {to_do} designs ({:.1} %), about {} left",
+                    100.0 * done as f64 / to_do.max(1) as f64,
+                    progress::human(std::time::Duration::from_secs_f64(left.min(1e15)))
+                );
+            }
+        }
+    }
 }
 
 /// A size in B, kB, MB, GB.

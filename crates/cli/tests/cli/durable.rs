@@ -8,29 +8,19 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use super::common::{data, etact};
+use super::common::{data, etact, run_ok as ok, scratch, write};
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("etact-durable-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = etact(args);
-    assert!(
-        out.status.success(),
-        "etact {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
+/// A spec of the Table 2 V at the drive voltages `values` (e.g. "3, 4"), its one output
+/// the displacement, written into `dir`.
+fn voltage_spec(dir: &Path, values: &str) -> String {
+    write(
+        dir,
+        "small.json",
+        &format!(
+            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"values": [{values}]}}}}, "outputs": ["displacement_m"]}}"#,
+            data("paper-table2-v.json")
+        ),
+    )
 }
 
 /// Exit 2 with `needle` on one error line.
@@ -178,14 +168,7 @@ fn the_streamed_file_is_the_in_memory_table() {
 #[test]
 fn nothing_is_overwritten_without_force() {
     let dir = scratch("force");
-    let small = write(
-        &dir,
-        "small.json",
-        &format!(
-            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"values": [3, 4, 5]}}}}, "outputs": ["displacement_m"]}}"#,
-            data("paper-table2-v.json")
-        ),
-    );
+    let small = voltage_spec(&dir, "3, 4, 5");
     let out = dir.join("o.csv");
     let o = out.to_str().unwrap();
     ok(&["sweep", "--spec", &small, "--out", o]);
@@ -390,14 +373,7 @@ fn a_long_sweep_asks_first() {
     assert!(msg.contains("--yes runs it anyway"), "{msg}");
     assert!(t0.elapsed() < Duration::from_secs(5), "{:?}", t0.elapsed());
     assert!(!out.exists());
-    let small = write(
-        &dir,
-        "small.json",
-        &format!(
-            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"values": [3, 4]}}}}, "outputs": ["displacement_m"]}}"#,
-            data("paper-table2-v.json")
-        ),
-    );
+    let small = voltage_spec(&dir, "3, 4");
     let res = etact(&["sweep", "--spec", &small, "--out", out.to_str().unwrap()]);
     assert!(res.status.success());
     assert!(String::from_utf8_lossy(&res.stderr).contains("etact: estimate: 2 designs"));
@@ -621,14 +597,7 @@ fn the_tried_cases_have_clear_messages() {
 #[test]
 fn dead_runs_temporaries_are_removed() {
     let dir = scratch("temporaries");
-    let small = write(
-        &dir,
-        "small.json",
-        &format!(
-            r#"{{"base": "{}", "vary": {{"drive.voltage": {{"values": [3, 4]}}}}, "outputs": ["displacement_m"]}}"#,
-            data("paper-table2-v.json")
-        ),
-    );
+    let small = voltage_spec(&dir, "3, 4");
     // No process has a pid above the kernel's pid_max (at most 2²²).
     let dead = dir.join(".o.tmp-99999999.csv");
     let live = dir.join(format!(".o.tmp-{}.csv", std::process::id()));

@@ -2,33 +2,9 @@
 //! shards merged equal one run byte for byte, bad specs exit 2, and the optimiser finds
 //! the optimum of a fine grid in a small fraction of its evaluations.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use super::common::{data, etact, json};
-
-/// A fresh directory for one test's files.
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("etact-sweep-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
-
-fn run_ok(args: &[&str]) -> String {
-    let out = etact(args);
-    assert!(
-        out.status.success(),
-        "etact {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+use super::common::{data, etact, json, run_ok, scratch, write};
 
 /// The fields of one CSV line (quoted fields may hold commas; `""` is a quote).
 fn fields(line: &str) -> Vec<String> {

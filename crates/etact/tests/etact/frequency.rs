@@ -31,6 +31,36 @@ fn small_sine(eps: f64, omega: f64, end: f64) -> Schedule {
     })
 }
 
+/// The worst deviation of the beam-mean rise under U0(1 + ε·sin 2πft) from the steady
+/// state plus the transfer at f and 2f, relative to the first harmonic's amplitude, over
+/// `n` samples a twentieth of a period apart from `t0` (from rest).
+fn sine_deviation(
+    model: &dyn ThermalModel,
+    steady: f64,
+    eps: f64,
+    f: f64,
+    t0: f64,
+    n: usize,
+) -> f64 {
+    let om = 2.0 * std::f64::consts::PI * f;
+    let times: Vec<f64> = (0..n).map(|i| t0 + i as f64 / (20.0 * f)).collect();
+    let sine = small_sine(eps, om, *times.last().unwrap());
+    let got = model.samples(&sine, &times).unwrap().samples;
+    let tr: Vec<ThermalTransfer> = model.transfer(&[f, 2.0 * f]).unwrap();
+    let (h1, h2) = (tr[0].beam_mean_rise, tr[1].beam_mean_rise);
+    let amplitude = 2.0 * eps * h1.abs();
+    let mut worst = 0.0f64;
+    for (t, s) in times.iter().zip(&got) {
+        let e1 = Complex::new((om * t).cos(), (om * t).sin());
+        let e2 = e1 * e1;
+        // Im(h1·e^{jωt}) for sin ωt, Re(h2·e^{j2ωt}) for cos 2ωt.
+        let want = (1.0 + 0.5 * eps * eps) * steady + 2.0 * eps * (h1 * e1).im
+            - 0.5 * eps * eps * (h2 * e2).re;
+        worst = worst.max((s.beam_mean_rise - want).abs() / amplitude);
+    }
+    worst
+}
+
 /// The outputs compared: the beam mean, the shuttle centre and the displacement (the
 /// largest rise is taken at the closed form's scanned maximum and at the FV's hottest
 /// cell, half a cell off the centre on the half grid: not the same point).
@@ -175,23 +205,7 @@ fn the_transfer_is_the_time_domain_response() {
     for (model, tol) in &models {
         let steady = model.steady_sample().unwrap().beam_mean_rise;
         for f in [10.0, 170.0, 2000.0] {
-            let om = 2.0 * std::f64::consts::PI * f;
-            let t0 = 0.04;
-            let times: Vec<f64> = (0..41).map(|i| t0 + i as f64 / (20.0 * f)).collect();
-            let sine = small_sine(eps, om, *times.last().unwrap());
-            let got = model.samples(&sine, &times).unwrap().samples;
-            let tr: Vec<ThermalTransfer> = model.transfer(&[f, 2.0 * f]).unwrap();
-            let (h1, h2) = (tr[0].beam_mean_rise, tr[1].beam_mean_rise);
-            let amplitude = 2.0 * eps * h1.abs();
-            let mut worst = 0.0f64;
-            for (t, s) in times.iter().zip(&got) {
-                let e1 = Complex::new((om * t).cos(), (om * t).sin());
-                let e2 = e1 * e1;
-                // Im(h1·e^{jωt}) for sin ωt, Re(h2·e^{j2ωt}) for cos 2ωt.
-                let want = (1.0 + 0.5 * eps * eps) * steady + 2.0 * eps * (h1 * e1).im
-                    - 0.5 * eps * eps * (h2 * e2).re;
-                worst = worst.max((s.beam_mean_rise - want).abs() / amplitude);
-            }
+            let worst = sine_deviation(model.as_ref(), steady, eps, f, 0.04, 41);
             assert!(worst < *tol, "{} at {f} Hz: {worst:e}", model.solver_name());
         }
     }
@@ -408,21 +422,7 @@ fn the_transfer_is_the_time_domain_response_around_the_cutoff() {
             let steady = model.steady_sample().unwrap().beam_mean_rise;
             for m in [0.1, 0.5, 1.0, 2.0, 10.0] {
                 let f = m * fc;
-                let om = 2.0 * std::f64::consts::PI * f;
-                let times: Vec<f64> = (0..21).map(|i| t0 + i as f64 / (20.0 * f)).collect();
-                let sine = small_sine(eps, om, *times.last().unwrap());
-                let got = model.samples(&sine, &times).unwrap().samples;
-                let tr: Vec<ThermalTransfer> = model.transfer(&[f, 2.0 * f]).unwrap();
-                let (h1, h2) = (tr[0].beam_mean_rise, tr[1].beam_mean_rise);
-                let amplitude = 2.0 * eps * h1.abs();
-                let mut worst = 0.0f64;
-                for (t, s) in times.iter().zip(&got) {
-                    let e1 = Complex::new((om * t).cos(), (om * t).sin());
-                    let e2 = e1 * e1;
-                    let want = (1.0 + 0.5 * eps * eps) * steady + 2.0 * eps * (h1 * e1).im
-                        - 0.5 * eps * eps * (h2 * e2).re;
-                    worst = worst.max((s.beam_mean_rise - want).abs() / amplitude);
-                }
+                let worst = sine_deviation(model.as_ref(), steady, eps, f, t0, 21);
                 assert!(
                     worst < *tol,
                     "{shape:?} {medium:?} {} at {f} Hz: {worst:e}",

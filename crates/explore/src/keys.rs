@@ -308,6 +308,55 @@ impl Setter {
     }
 }
 
+/// A continuous numeric key of the parameter file, checked against a base design: what a
+/// fit varies. Built by [`NumberKey::new`]; counts (`geometry.beam_pairs`), enums and
+/// keys the base's shape lacks are refused with a message naming the key.
+#[derive(Debug, Clone, Copy)]
+pub struct NumberKey {
+    setter: Setter,
+}
+
+impl NumberKey {
+    /// The key `key` of designs like `base`.
+    pub fn new(key: &str, base: &Params) -> Result<Self, String> {
+        shape_has(key, base.geometry.shape.name())?;
+        match setter(key) {
+            Some(s) if s.is_count() => Err(format!(
+                "`{key}` is a count (a whole number), which a fit does not vary"
+            )),
+            Some(setter) => Ok(Self { setter }),
+            None => {
+                let tree = serde_json::to_value(base).map_err(|e| e.to_string())?;
+                let pointer = format!("/{}", key.replace('.', "/"));
+                match tree.pointer(&pointer) {
+                    Some(v) => Err(format!("`{key}` is not a number (it is {v})")),
+                    None => Err(format!(
+                        "unknown key `{key}`: not a numeric key of the parameter file"
+                    )),
+                }
+            }
+        }
+    }
+
+    /// Writes `v` into `p`.
+    pub fn set(&self, p: &mut Params, v: f64) -> Result<(), String> {
+        self.setter.set(p, v)
+    }
+
+    /// The value in `p`, if it has one (an optional key or a law the laws' preset
+    /// gives may have none here; see [`Params::laws`]).
+    pub fn get(&self, p: &Params) -> Option<f64> {
+        let mut q = p.clone();
+        match self.setter {
+            Setter::Number(f) => Some(*f(&mut q)),
+            Setter::Optional(f) => *f(&mut q),
+            Setter::Count(f) => Some(f64::from(*f(&mut q))),
+            Setter::Current => p.drive.current,
+            Setter::Voltage => p.drive.current.is_none().then_some(p.drive.voltage),
+        }
+    }
+}
+
 /// Writes `value` at the dotted `key` of a parameter tree (the path of
 /// `etact summary --set KEY=VALUE`).
 /// `drive.voltage` and `drive.current` replace each other, as with `--set`'s `null`.

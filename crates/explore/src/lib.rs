@@ -50,6 +50,7 @@ mod table;
 
 pub use error::ExploreError;
 pub use eval::{EvalSettings, OperatingFrequency};
+pub use keys::NumberKey;
 pub use merge::{MergeSummary, merge};
 pub use optimize::{Evaluated, Optimum};
 pub use outputs::OUTPUT_NAMES;
@@ -58,7 +59,7 @@ pub use plan::{
     Constraint, LINEAR_CURRENT_NOTE, LINEAR_VOLTAGE_NOTE, MAX_DESIGNS, Plan, Purpose, Sense,
     VarKind, VarValue, Variable,
 };
-pub use sample::SOBOL_MAX_DIMS;
+pub use sample::{SOBOL_MAX_DIMS, sobol_points};
 pub use spec::{
     Base, ConstraintSpec, Domain, Frequency, MaxWord, MechanicsName, Method, ObjectiveSpec,
     Objectives, OptimizerSpec, PulseSpec, Sampling, Spec, Vary,

@@ -175,6 +175,12 @@ impl Sobol {
     }
 }
 
+/// The first `n` points of the unscrambled Sobol sequence in `dims` ≤
+/// [`SOBOL_MAX_DIMS`] dimensions, in [0, 1)^dims (the first is the origin).
+pub fn sobol_points(n: usize, dims: usize) -> Vec<Vec<f64>> {
+    sobol(n, dims, None)
+}
+
 /// The first `n` points of [`Sobol`].
 pub(crate) fn sobol(n: usize, dims: usize, seed: Option<u64>) -> Vec<Vec<f64>> {
     let s = Sobol::new(dims, seed);

@@ -80,6 +80,11 @@ impl PyDesign {
         Self::new(&params)
     }
 
+    /// The validated design.
+    pub fn design(&self) -> &Design {
+        &self.design
+    }
+
     /// The parameters as JSON text.
     pub fn params_json(&self) -> String {
         serde_json::to_string(&self.design.params).expect("parameters serialise")

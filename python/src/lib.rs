@@ -1,8 +1,9 @@
 //! The native module of the `etact` Python package (`etact._native`): the etact
 //! libraries behind a Python class, NumPy arrays in and out. Nothing is computed here
 //! that the libraries do not compute: this crate converts arguments, calls the facade
-//! (`etact`) and the exploration core (`etact-explore`) with the GIL released, and
-//! converts the results to dicts and arrays with the keys of the command's JSON.
+//! (`etact`), the exploration core (`etact-explore`) and the fitting (`etact-fit`) with
+//! the GIL released, and converts the results to dicts and arrays with the keys of the
+//! command's JSON.
 //!
 //! Errors: bad input (the command's exit code 2) raises `ValueError` with the
 //! command's one-line message, naming the field; a failed computation raises
@@ -12,6 +13,7 @@ use pyo3::prelude::*;
 
 mod convert;
 mod design;
+mod fit;
 mod settings;
 mod sweep;
 
@@ -34,6 +36,7 @@ pyo3::create_exception!(
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<design::PyDesign>()?;
+    m.add_function(wrap_pyfunction!(fit::fit_result, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_columns, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_outputs, m)?)?;
     m.add("ComputationError", py.get_type::<ComputationError>())?;

@@ -19,3 +19,4 @@ def test_every_public_method_is_documented():
     for n in names:
         assert getattr(etact.Design, n).__doc__, n
     assert etact.sweep.__doc__ and "DataFrame" in etact.sweep.__doc__
+    assert etact.fit.__doc__ and "DataFrame" in etact.fit.__doc__

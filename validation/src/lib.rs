@@ -57,6 +57,7 @@ mod error;
 mod fig5;
 mod fig6;
 mod fig8;
+mod fit_report;
 mod laws;
 mod line;
 mod mechanics;
@@ -81,6 +82,7 @@ pub use design_report::{
     design_report_with_progress,
 };
 pub use error::ValidationError;
+pub use fit_report::{FitReportOptions, FitReportOutcome, fit_report};
 pub use report::{run, run_with_progress};
 
 /// How finely the curves are sampled.

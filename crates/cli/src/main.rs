@@ -23,7 +23,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use commands::{
-    compare, cycles, frequency_response, max_frequency, optimize, profile, simulate, summary,
+    compare, cycles, fit, frequency_response, max_frequency, optimize, profile, simulate, summary,
     sweep, validate,
 };
 use failure::Failure;
@@ -65,6 +65,9 @@ enum Command {
     /// Small-signal frequency response (Bode plot) about the DC drive, with the −3 dB
     /// cut-off of each output.
     FrequencyResponse(frequency_response::FrequencyResponseArgs),
+    /// Fit free keys of the design to measured data, with standard errors, 95 %
+    /// intervals and correlations.
+    Fit(fit::FitArgs),
     /// Temperature rise along the whole actuator at one time.
     Profile(profile::ProfileArgs),
     /// The comparison benchmark of a U-shaped actuator with the V and Z of the same
@@ -102,6 +105,7 @@ fn main() -> ExitCode {
         Command::Cycles(a) => cycles::run(a, &mut out),
         Command::MaxFrequency(a) => max_frequency::run(a, &mut out),
         Command::FrequencyResponse(a) => frequency_response::run(a, &mut out),
+        Command::Fit(a) => fit::run(a, &mut out),
         Command::Profile(a) => profile::run(a, &mut out),
         Command::Compare(a) => compare::run(a, &mut out),
         Command::Sweep(a) => sweep::run(a, &mut out),

@@ -6,6 +6,7 @@ mod cli {
     mod corners;
     mod cross_section;
     mod durable;
+    mod fit;
     mod golden;
     mod laws;
     mod mechanics;

@@ -39,6 +39,7 @@
 mod data;
 mod error;
 mod model;
+mod result;
 mod solve;
 
 pub use data::{
@@ -47,7 +48,5 @@ pub use data::{
 };
 pub use error::FitError;
 pub use model::{Free, ModelSpec, Scale};
-pub use solve::{
-    CORRELATION_LIMIT, DatasetFit, FitOptions, FitResult, Fitted, MAX_STARTS, SeriesFit,
-    StartOutcome, Uncertainties, fit, student_t_975,
-};
+pub use result::{DatasetFit, FitResult, Fitted, SeriesFit, StartOutcome, Uncertainties};
+pub use solve::{CORRELATION_LIMIT, FitOptions, MAX_STARTS, fit, student_t_975};

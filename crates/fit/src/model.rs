@@ -79,7 +79,7 @@ impl Free {
     }
 
     /// The search coordinate of a value: ln v or v, over the bounds' span, in [0, 1].
-    pub(crate) fn to_unit(&self, v: f64) -> f64 {
+    pub(crate) fn unit_of(&self, v: f64) -> f64 {
         match self.scale {
             Scale::Log => (v / self.lo).ln() / (self.hi / self.lo).ln(),
             Scale::Linear => (v - self.lo) / (self.hi - self.lo),
@@ -87,7 +87,7 @@ impl Free {
     }
 
     /// The value at a coordinate in [0, 1].
-    pub(crate) fn from_unit(&self, s: f64) -> f64 {
+    pub(crate) fn value_at(&self, s: f64) -> f64 {
         match self.scale {
             Scale::Log => self.lo * (self.hi / self.lo).powf(s),
             Scale::Linear => self.lo + s * (self.hi - self.lo),

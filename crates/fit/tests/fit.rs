@@ -472,7 +472,8 @@ fn bad_data_is_refused_with_one_line_naming_the_fault() {
 #[test]
 fn bad_keys_and_bounds_are_refused() {
     let base = Params::paper_v();
-    let cases: [(&str, Option<(f64, f64)>, &str); 6] = [
+    type Case<'a> = (&'a str, Option<(f64, f64)>, &'a str);
+    let cases: [Case; 6] = [
         (
             "material.conductivity",
             None,
@@ -495,7 +496,13 @@ fn bad_keys_and_bounds_are_refused() {
         Free::new("material.thermal_conductivity", None, &base).unwrap(),
     ];
     let spec = ModelSpec::new(base, SolverSettings::of(SolverChoice::Analytic));
-    let e = fit(&spec, &free, &[d.clone()], &FitOptions::default()).unwrap_err();
+    let e = fit(
+        &spec,
+        &free,
+        std::slice::from_ref(&d),
+        &FitOptions::default(),
+    )
+    .unwrap_err();
     assert!(
         e.is_input() && e.to_string().contains("more points than keys"),
         "{e}"

@@ -12,6 +12,7 @@ __all__ = [
     "Design",
     "EtactWarning",
     "__version__",
+    "fit_result",
     "sweep_columns",
     "sweep_outputs",
 ]
@@ -162,6 +163,28 @@ class Design:
     ) -> float: ...
     def __eq__(self, other: object, /) -> bool: ...
     def __reduce__(self) -> Tuple[Any, Tuple[str]]: ...
+
+def fit_result(
+    design: Design,
+    data: Sequence[Union[_PathLike, Tuple[str, str]]],
+    free: Sequence[Tuple[str, Optional[Tuple[float, float]]]],
+    solver: _Solver = "analytic",
+    mechanics: _Mechanics = "linear",
+    *,
+    starts: int = 4,
+    frequency_output: str = "displacement_m",
+    frequency_drive: Literal["small-signal", "ac"] = "small-signal",
+    shuttle_expansion: bool = False,
+    tolerance: Optional[float] = None,
+    cells_per_beam: Optional[int] = None,
+    rtol: Optional[float] = None,
+    atol: Optional[float] = None,
+    integrator: Optional[_Integrator] = None,
+    constant_properties: bool = False,
+) -> dict[str, Any]:
+    """A fit through etact-fit: the JSON of `etact fit --format json` and `params`.
+    Each data set is the path of a CSV file or a tuple (label, CSV text); each free
+    key a tuple (key, None or (lo, hi))."""
 
 def sweep_columns(
     spec: Union[Mapping[str, Any], _PathLike],

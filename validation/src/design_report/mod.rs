@@ -26,7 +26,7 @@
 
 mod curves;
 mod mechanics;
-mod numbers;
+pub(crate) mod numbers;
 mod profile;
 mod pulses;
 mod summary;

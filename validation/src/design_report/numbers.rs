@@ -153,7 +153,7 @@ impl Numbers {
 /// `v` to `digits` significant digits: fixed notation from 1e-3 to 1e6, scientific
 /// outside; a value that rounds to an integer (a count, an input such as 60 µm)
 /// without its zero decimals.
-pub(super) fn sig(v: f64, digits: usize) -> String {
+pub(crate) fn sig(v: f64, digits: usize) -> String {
     if v == 0.0 || !v.is_finite() {
         return format!("{v}");
     }

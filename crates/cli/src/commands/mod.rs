@@ -2,6 +2,7 @@
 
 pub mod compare;
 pub mod cycles;
+pub mod fit;
 pub mod frequency_response;
 pub mod max_frequency;
 pub mod optimize;

@@ -115,7 +115,7 @@ pub fn run(a: &ReportArgs, out: &mut impl Write) -> Result<(), Failure> {
 
 /// Exit 2 for what the caller can fix (the output directory, the options, a request a
 /// model refuses), 1 for a failed computation or a failed write.
-fn failure(e: ValidationError) -> Failure {
+pub(crate) fn failure(e: ValidationError) -> Failure {
     match &e {
         ValidationError::OutDirNotEmpty { .. } => {
             Failure::input(format!("{e} (--force overwrites)"))

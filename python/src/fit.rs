@@ -2,7 +2,6 @@
 
 use std::path::PathBuf;
 
-use etact::MechanicsChoice;
 use etact::actuator::FrequencyDrive;
 use etact_fit::{
     DataOptions, Dataset, FitError, FitOptions, FitResult, Free, MAX_STARTS, ModelSpec,
@@ -140,7 +139,6 @@ pub fn fit_result<'py>(
                 solver: settings,
                 mechanics: choice,
                 frame,
-                frame_dynamics: choice == MechanicsChoice::Frame,
             };
             let options = FitOptions {
                 starts,

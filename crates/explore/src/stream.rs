@@ -15,7 +15,6 @@
 //! uninterrupted run. Memory is that of one segment, whatever the number of designs.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
@@ -424,24 +423,8 @@ impl Plan {
                 let t0 = Instant::now();
                 let js = k * SEGMENT_DESIGNS..((k + 1) * SEGMENT_DESIGNS).min(count);
                 let indices: Vec<usize> = js.map(|j| offset + stride * j).collect();
-                const BATCH: u64 = 256;
-                let done = AtomicU64::new(0);
-                let rows: Vec<crate::sweep::Row> = indices
-                    .par_iter()
-                    .map(|&i| {
-                        let r = self.row(i);
-                        if let Some(p) = progress {
-                            if done.fetch_add(1, Ordering::Relaxed) % BATCH == BATCH - 1 {
-                                p(BATCH);
-                            }
-                        }
-                        r
-                    })
-                    .collect();
+                let rows = self.rows(&indices, progress);
                 *compute += t0.elapsed();
-                if let Some(p) = progress {
-                    p(done.load(Ordering::Relaxed) % BATCH);
-                }
                 if tx.send((k, indices, rows)).is_err() {
                     // The writer stopped on an error: it says which.
                     break;

@@ -229,6 +229,33 @@ impl Outcome {
 }
 
 impl Plan {
+    /// The rows of designs `indices`, on the current rayon pool, in their order;
+    /// `progress` is told of designs done in batches of 256, and of the rest at the end.
+    pub(crate) fn rows(
+        &self,
+        indices: &[usize],
+        progress: Option<&(dyn Fn(u64) + Sync)>,
+    ) -> Vec<Row> {
+        const BATCH: u64 = 256;
+        let done = AtomicU64::new(0);
+        let rows = indices
+            .par_iter()
+            .map(|&i| {
+                let r = self.row(i);
+                if let Some(p) = progress {
+                    if done.fetch_add(1, Ordering::Relaxed) % BATCH == BATCH - 1 {
+                        p(BATCH);
+                    }
+                }
+                r
+            })
+            .collect();
+        if let Some(p) = progress {
+            p(done.load(Ordering::Relaxed) % BATCH);
+        }
+        rows
+    }
+
     /// Evaluates one design: its variable values and its outputs.
     pub(crate) fn row(&self, index: usize) -> Row {
         let values = self.values(index);
@@ -320,23 +347,7 @@ impl Plan {
             None => (0..n).collect(),
             Some(s) => (0..n).filter(|&i| s.contains(i)).collect(),
         };
-        const BATCH: u64 = 256;
-        let done = AtomicU64::new(0);
-        let rows: Vec<Row> = indices
-            .par_iter()
-            .map(|&i| {
-                let r = self.row(i);
-                if let Some(p) = progress {
-                    if done.fetch_add(1, Ordering::Relaxed) % BATCH == BATCH - 1 {
-                        p(BATCH);
-                    }
-                }
-                r
-            })
-            .collect();
-        if let Some(p) = progress {
-            p(done.load(Ordering::Relaxed) % BATCH);
-        }
+        let rows = self.rows(&indices, progress);
         let elapsed = start.elapsed();
         let mut result = self.tabulate(&indices, &rows, shard);
         result.elapsed = elapsed;

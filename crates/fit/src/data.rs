@@ -385,6 +385,11 @@ impl Dataset {
     }
 }
 
+/// Root mean square of `v`.
+pub(crate) fn rms(v: &[f64]) -> f64 {
+    (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+}
+
 fn check_values(name: &str, v: &[f64], n: usize, positive: bool) -> Result<(), String> {
     if v.len() != n {
         return Err(format!(

@@ -1,9 +1,9 @@
 //! The model's predictions of the data, at given values of the free keys.
 
-use etact::actuator::{ModelError, Shown, Temperatures, TrajectoryRow};
+use etact::actuator::{ModelError, Shown, Temperatures, ThermalModel, TrajectoryRow};
 use etact::{
-    Design, FrameOptions, MechanicsChoice, Params, SolverSettings, frequency_response,
-    run_with_mechanics,
+    Design, FrameOptions, MechanicsChoice, MechanicsModel, Params, SolverSettings,
+    frequency_response, run_with_mechanics,
 };
 use etact_explore::NumberKey;
 
@@ -51,7 +51,7 @@ impl Free {
             }
             (None, v) => {
                 return Err(bad(format!(
-                    "the base design's value is {}: give the bounds, {key}=LO:HI",
+                    "the base design's value is {}, which sets no default bounds: give the bounds, lo < hi",
                     v.map_or("absent".into(), |v| Shown(v).to_string())
                 )));
             }
@@ -109,14 +109,12 @@ pub struct ModelSpec {
     pub base: Params,
     /// The thermal solver.
     pub solver: SolverSettings,
-    /// The mechanics of the displacement and force.
+    /// The mechanics of the displacement and force. A frequency response takes the
+    /// closed form quasi-statically (linear) or the frame with its mass and damping
+    /// (frame); the co-rotational frame has no small-signal response.
     pub mechanics: MechanicsChoice,
-    /// Options of the frame mechanics (also the frame of a frequency response with the
-    /// frame's inertia, `frame_dynamics`).
+    /// Options of the frame mechanics.
     pub frame: FrameOptions,
-    /// A frequency response with the frame's mass and damping (else quasi-static
-    /// closed-form mechanics).
-    pub frame_dynamics: bool,
 }
 
 impl ModelSpec {
@@ -127,7 +125,6 @@ impl ModelSpec {
             solver,
             mechanics: MechanicsChoice::Linear,
             frame: FrameOptions::default(),
-            frame_dynamics: false,
         }
     }
 
@@ -157,12 +154,7 @@ impl ModelSpec {
         let at = |e: String| FitError::computation(format!("{}: {e}", d.label()));
         match d.kind() {
             DataKind::Transient => {
-                let design = design(params)?;
-                let model = self.solver.model(&design).map_err(model_error)?;
-                let mech = self
-                    .mechanics
-                    .model(&design, &self.frame)
-                    .map_err(|e| FitError::computation(e.to_string()))?;
+                let (model, mech) = self.models(params)?;
                 let ambient = params.environment.ambient_temperature;
                 let mut rows = Vec::with_capacity(d.axis().len());
                 run_with_mechanics(
@@ -197,9 +189,17 @@ impl ModelSpec {
                 Ok(out)
             }
             DataKind::Frequency { output, drive } => {
-                let design = design(params)?;
-                let model = self.solver.model(&design).map_err(model_error)?;
-                let frame = self.frame_dynamics.then_some(&self.frame);
+                let model = self.thermal(params)?;
+                let frame = match self.mechanics {
+                    MechanicsChoice::Linear => None,
+                    MechanicsChoice::Frame => Some(&self.frame),
+                    MechanicsChoice::Nonlinear => {
+                        return Err(FitError::input(format!(
+                            "{}: the nonlinear (co-rotational) mechanics has no small-signal response; a frequency response is fitted with the linear or the frame mechanics",
+                            d.label()
+                        )));
+                    }
+                };
                 let (resp, _) = frequency_response(model.as_ref(), frame, d.axis(), *drive)
                     .map_err(|e| at(e.to_string()))?;
                 let o = &resp
@@ -219,25 +219,31 @@ impl ModelSpec {
         }
     }
 
+    /// The thermal model of the design of `p`.
+    fn thermal(&self, p: &Params) -> Result<Box<dyn ThermalModel>, FitError> {
+        let design = Design::new(p)
+            .map_err(|e| FitError::computation(format!("the design is invalid: {e}")))?;
+        self.solver.model(&design).map_err(model_error)
+    }
+
+    /// The thermal model and the mechanics of the design of `p`.
+    fn models(&self, p: &Params) -> Result<Models, FitError> {
+        let model = self.thermal(p)?;
+        let mech = self
+            .mechanics
+            .model(model.design(), &self.frame)
+            .map_err(|e| FitError::computation(e.to_string()))?;
+        Ok((model, mech))
+    }
+
     /// The steady state with the drive `axis` at `u`.
     fn steady_at(&self, params: &Params, axis: DriveAxis, u: f64) -> Result<Steady, FitError> {
         let mut p = params.clone();
-        match axis {
-            DriveAxis::Voltage => {
-                p.drive.current = None;
-                p.drive.voltage = u;
-            }
-            DriveAxis::Current => {
-                p.drive.voltage = 0.0;
-                p.drive.current = Some(u);
-            }
-        }
-        let design = design(&p)?;
-        let model = self.solver.model(&design).map_err(model_error)?;
-        let mech = self
-            .mechanics
-            .model(&design, &self.frame)
-            .map_err(|e| FitError::computation(e.to_string()))?;
+        // The drive keys' setters: a voltage clears the current and the other way round.
+        NumberKey::new(axis.key(), params)
+            .and_then(|k| k.set(&mut p, u))
+            .map_err(FitError::input)?;
+        let (model, mech) = self.models(&p)?;
         let mut row = None;
         model
             .steady(&mut |s| {
@@ -269,6 +275,9 @@ impl ModelSpec {
         })
     }
 }
+
+/// A design's thermal model and its mechanics.
+type Models = (Box<dyn ThermalModel>, Box<dyn MechanicsModel>);
 
 /// The steady state at one drive.
 struct Steady {
@@ -302,10 +311,6 @@ fn row_value(r: &TrajectoryRow, name: &str) -> f64 {
         "resistance_ohm" => r.resistance_ohm,
         _ => unreachable!("column {name} is checked on reading"),
     }
-}
-
-fn design(p: &Params) -> Result<Design, FitError> {
-    Design::new(p).map_err(|e| FitError::computation(format!("the design is invalid: {e}")))
 }
 
 fn model_error(e: ModelError) -> FitError {

@@ -74,6 +74,13 @@ pub struct SeriesFit {
     pub residual_rms: f64,
 }
 
+impl SeriesFit {
+    /// RMS of the data, in the column's unit (the scale of [`SeriesFit::residual_rms`]).
+    pub fn data_rms(&self) -> f64 {
+        crate::data::rms(&self.data)
+    }
+}
+
 /// One data set's fit.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DatasetFit {

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 use etact::actuator::Shown;
 
 use crate::FitError;
-use crate::data::Dataset;
+use crate::data::{Dataset, rms};
 use crate::model::{Free, ModelSpec, Scale};
 use crate::result::{DatasetFit, FitResult, Fitted, SeriesFit, StartOutcome, Uncertainties};
 
@@ -51,9 +51,7 @@ struct Problem<'a> {
     free: &'a [Free],
     data: &'a [Dataset],
     /// Divisor of each series' residuals, row by row.
-    weights: Vec<Vec<Vec<f64>>>,
-    /// Whether a series is a phase in degrees (its residual wrapped to ±180°).
-    phase: Vec<Vec<bool>>,
+    weights: &'a [Vec<Vec<f64>>],
     step: f64,
     evaluations: &'a AtomicUsize,
     /// Evaluations of this start, and those where the model failed.
@@ -64,6 +62,9 @@ struct Problem<'a> {
     /// The unconstrained search coordinates z: unit coordinate s = 1/(1 + e^(−z)).
     z: DVector<f64>,
 }
+
+/// The model's values: data set → series → row.
+type Prediction = Vec<Vec<Vec<f64>>>;
 
 /// The residual of a trial point where the model fails.
 const FAILED_RESIDUAL: f64 = 1e12;
@@ -87,18 +88,19 @@ impl Problem<'_> {
 
     /// The weighted residuals at unit coordinates `s`.
     fn residuals_at(&self, s: &[f64]) -> Result<Vec<f64>, FitError> {
+        Ok(self.evaluate(s)?.1)
+    }
+
+    /// The model's values of every series at unit coordinates `s`, and the weighted
+    /// residuals (model − data)/w, a phase's wrapped to ±180°.
+    fn evaluate(&self, s: &[f64]) -> Result<(Prediction, Vec<f64>), FitError> {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         self.calls.fetch_add(1, Ordering::Relaxed);
         let pred = self.spec.predict(self.free, &self.values(s), self.data)?;
-        let mut r = Vec::new();
-        for (((d, p), w), ph) in self
-            .data
-            .iter()
-            .zip(&pred)
-            .zip(&self.weights)
-            .zip(&self.phase)
-        {
-            for (((s, p), w), &phase) in d.series().iter().zip(p).zip(w).zip(ph) {
+        let mut r = Vec::with_capacity(self.points);
+        for ((d, p), w) in self.data.iter().zip(&pred).zip(self.weights) {
+            for ((s, p), w) in d.series().iter().zip(p).zip(w) {
+                let phase = s.name == "phase_deg";
                 for ((y, m), w) in s.values.iter().zip(p).zip(w) {
                     let mut e = m - y;
                     if phase {
@@ -111,7 +113,7 @@ impl Problem<'_> {
         if r.iter().any(|v| !v.is_finite()) {
             return Err(FitError::computation("the model gave a non-finite value"));
         }
-        Ok(r)
+        Ok((pred, r))
     }
 
     /// The Jacobian of the residuals with respect to the unit coordinates, by central
@@ -215,17 +217,12 @@ pub fn fit(
     {
         warnings.push("some columns have stated uncertainties and some not: the columns without are weighted by their RMS and the covariance is scaled by χ²/dof".into());
     }
-    let phase: Vec<Vec<bool>> = data
-        .iter()
-        .map(|d| d.series().iter().map(|s| s.name == "phase_deg").collect())
-        .collect();
     let evaluations = AtomicUsize::new(0);
     let problem = |s: &[f64]| Problem {
         spec,
         free,
         data,
-        weights: weights.clone(),
-        phase: phase.clone(),
+        weights: &weights,
         step: options.step,
         evaluations: &evaluations,
         calls: AtomicUsize::new(0),
@@ -260,7 +257,7 @@ pub fn fit(
     let best = best_start(&outcomes)?;
     let s = outcomes[best].1.clone();
     let p = problem(&s);
-    let r = p.residuals_at(&s)?;
+    let (fitted_pred, r) = p.evaluate(&s)?;
     let j = p.jacobian_unit(&s)?;
     let points = r.len();
     let dof = points - free.len();
@@ -272,7 +269,6 @@ pub fn fit(
     warnings.extend(bound_warnings(free, &s));
     warnings.extend(minima_warning(&outcomes, best));
     warnings.extend(chi2_warning(uncertainties, chi2_per_dof, dof));
-    let fitted_pred = spec.predict(free, &values, data)?;
     let params = spec.params_at(free, &values)?;
     let parameters = free
         .iter()
@@ -426,9 +422,6 @@ fn weights(data: &[Dataset], model_start: &[Vec<Vec<f64>>]) -> (Vec<Vec<Vec<f64>
                     Some(sig) => sig.clone(),
                     None => {
                         stated = false;
-                        let rms = |v: &[f64]| {
-                            (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
-                        };
                         let scale = [rms(&s.values), rms(m), 1.0]
                             .into_iter()
                             .find(|&x| x > 0.0 && x.is_finite())
@@ -456,7 +449,6 @@ fn unit_slips(data: &[Dataset], model_start: &[Vec<Vec<f64>>]) -> Vec<String> {
             if s.name == "phase_deg" {
                 continue;
             }
-            let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
             let (a, b) = (rms(&s.values), rms(m));
             if !(a > 0.0 && b > 0.0) {
                 continue;
@@ -669,21 +661,14 @@ fn dataset_fit(d: &Dataset, m0: &[Vec<f64>], m: &[Vec<f64>]) -> DatasetFit {
             .zip(m0)
             .zip(m)
             .map(|((s, m0), m)| {
-                let rms = (s
-                    .values
-                    .iter()
-                    .zip(m)
-                    .map(|(y, f)| (y - f).powi(2))
-                    .sum::<f64>()
-                    / s.values.len() as f64)
-                    .sqrt();
+                let misfit: Vec<f64> = s.values.iter().zip(m).map(|(y, f)| y - f).collect();
                 SeriesFit {
                     name: s.name.clone(),
                     data: s.values.clone(),
                     sigma: s.sigma.clone(),
                     model_start: m0.clone(),
                     model: m.clone(),
-                    residual_rms: rms,
+                    residual_rms: rms(&misfit),
                 }
             })
             .collect(),

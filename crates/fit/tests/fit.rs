@@ -511,3 +511,24 @@ fn bad_keys_and_bounds_are_refused() {
     let e = fit(&spec, &twice, &[d], &FitOptions::default()).unwrap_err();
     assert!(e.to_string().contains("named twice"), "{e}");
 }
+
+#[test]
+fn a_frequency_response_is_not_fitted_with_the_corotational_frame() {
+    let base = Params::paper_v();
+    let data = Dataset::from_csv_str(
+        "bode.csv",
+        "frequency_Hz,magnitude\n10,1e-6\n100,1e-6\n1000,5e-7\n",
+        &etact_fit::DataOptions::default(),
+    )
+    .unwrap();
+    let free = [Free::new("material.thermal_conductivity", None, &base).unwrap()];
+    let mut spec = ModelSpec::new(base, SolverSettings::of(SolverChoice::Analytic));
+    spec.mechanics = etact::MechanicsChoice::Nonlinear;
+    let e = fit(&spec, &free, &[data], &FitOptions::default()).unwrap_err();
+    assert!(
+        e.is_input()
+            && e.to_string().contains("bode.csv")
+            && e.to_string().contains("no small-signal response"),
+        "{e}"
+    );
+}

@@ -5,8 +5,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
+use etact::Params;
 use etact::actuator::{FrequencyDrive, Shown};
-use etact::{MechanicsChoice, Params};
 use etact_fit::{DataOptions, Dataset, FitError, FitOptions, FitResult, Free, ModelSpec};
 use serde::Deserialize;
 
@@ -136,7 +136,6 @@ pub fn run(a: &FitArgs, out: &mut impl Write) -> Result<(), Failure> {
     a.mechanics.check()?;
     spec.mechanics = a.mechanics.choice();
     spec.frame = a.mechanics.frame_options();
-    spec.frame_dynamics = spec.mechanics == MechanicsChoice::Frame;
     let free = job
         .free
         .iter()
@@ -415,7 +414,7 @@ fn text(out: &mut impl Write, r: &FitResult, solver: &str) -> std::io::Result<()
                 d.label,
                 s.name,
                 Shown(s.residual_rms),
-                Shown((s.data.iter().map(|x| x * x).sum::<f64>() / s.data.len() as f64).sqrt())
+                Shown(s.data_rms())
             )?;
         }
     }
